@@ -101,51 +101,57 @@ class Interpolator:
         track_weights = model.track_holds * weights
         track_total = track_weights.sum(axis=1)
         track_weights = track_weights / np.where(track_total > 0, track_total, 1.0)[:, None]
-        points = self._blend(model, track_weights, weights, yaw)
+        points = self._blend(model, track_weights, weights, yaw)  # complex x + iy
         rotation = view_rotation(pitch, yaw)
         placed = model.anchors @ rotation.T
-        points += placed[model.point_part, :2]
-        points = points[model.drawn_order]
+        points += (placed[:, 0] + 1j * placed[:, 1])[model.point_part]
+        points = points[model.drawn_order].view(np.float64).reshape(-1, 2)
         depth = placed[:, 2] if model.spans_depth else model.anchors @ self._blended_rotation(model, weights, yaw)[2]
         key = np.round(depth / (DEPTH_TOLERANCE * model.scale))
         order = np.lexsort((model.part_index, key))
         by_part = self._tracks_by_part(model)
         normalised = part_weights / np.where(part_total > 0, part_total, 1.0)[:, None]
-        for p in order:
+        fills = np.einsum("pv,pvc->pc", normalised, model.fills).tolist()  # all parts at once
+        strongest = np.argmax(normalised, axis=1).tolist()
+        track_share = (track_total / np.where(part_total > 0, part_total, 1.0)[[t.part for t in model.tracks]]).tolist()
+        for p in order.tolist():
             if opacity[p] <= 0.0:
                 continue
-            result.shapes.append(self._shape(model, int(p), by_part[p], points, normalised[p], track_total,
-                                             part_total[p], float(depth[p]), float(opacity[p])))
+            result.shapes.append(self._shape(model, p, by_part[p], points, fills[p], model.materials[p][strongest[p]],
+                                             track_share, part_total[p] > 0, float(depth[p]), float(opacity[p])))
         return result
 
     def _blend(self, model: PreparedModel, track_weights: np.ndarray, weights: np.ndarray, yaw: float) -> np.ndarray:
-        points = np.zeros((len(model.point_track), 2))
-        for v in np.flatnonzero(weights > 0):
-            per_point = track_weights[:, v][model.point_track][:, None]
+        """The weighted sum of the key views' samples, as complex x + iy (a turn is one multiply)."""
+        points = np.zeros(len(model.point_track), dtype=np.complex128)
+        for v in np.flatnonzero(weights > 0).tolist():
+            per_point = track_weights[:, v][model.point_track]
             if model.poles[v]:
-                points += per_point * self._pole_samples(model, int(v), yaw)
+                points += per_point * self._pole_samples(model, v, yaw)
             else:
-                points += per_point * model.samples[v]
+                points += per_point * model.complex_samples[v]
         return points
 
     @staticmethod
     def _pole_samples(model: PreparedModel, v: int, yaw: float) -> np.ndarray:
-        """A top or bottom view's samples turned to ``yaw``, start points re-picked."""
+        """A top or bottom view's samples turned to ``yaw``, start points re-picked (complex x + iy)."""
         pitch, drawn_yaw = model.orientations[v]
         roll = pole_roll(pitch, drawn_yaw, yaw)
-        samples = _rotated(model.samples[v], roll)
+        turn = complex(roll[0, 0], roll[1, 0])  # [[c, -s], [s, c]] as c + is
+        samples = model.complex_samples[v] * turn
         pole: PoleTracks | None = model.pole_tracks.get(v)
         if pole is not None:
             phi = np.full(len(pole.turn), np.arctan2(roll[1, 0], roll[0, 0]))
             fraction = start_fractions(pole.tables, pole.turn, pole.alpha0, pole.target, phi)
             start = fraction * pole.dense_count + lookup(pole.corrections, yaw) * pole.samples_per_point
-            position = start[pole.gather] + pole.step
-            low = np.floor(position)
-            t = (position - low)[:, None]
-            index = low.astype(np.int64)
-            i0 = pole.point_base + index % pole.point_count
-            i1 = pole.point_base + (index + 1) % pole.point_count
-            samples[pole.points] = _rotated(pole.dense[i0] * (1.0 - t) + pole.dense[i1] * t, roll)
+            # Each curve is stored twice over (plus its first sample again), so a start taken
+            # modulo its length plus a step below its length never needs a second modulo.
+            position = (start % pole.dense_count)[pole.gather] + pole.step
+            index = position.astype(np.int64)  # position >= 0: truncation is floor
+            t = position - index
+            index += pole.doubled_base
+            first = pole.doubled[index]
+            samples[pole.points] = (first + (pole.doubled[index + 1] - first) * t) * turn
         return samples
 
     @staticmethod
@@ -164,8 +170,8 @@ class Interpolator:
         return by_part
 
     @staticmethod
-    def _shape(model: PreparedModel, p: int, tracks: list[int], points: np.ndarray, normalised: np.ndarray,
-               track_total: np.ndarray, part_total: float, depth: float, opacity: float) -> ShapeAt:
+    def _shape(model: PreparedModel, p: int, tracks: list[int], points: np.ndarray, fill: list[float],
+               material: str | None, track_share: list[float], held: bool, depth: float, opacity: float) -> ShapeAt:
         part = model.parts[p]
         paths, closed, constraints = [], [], []
         for t in tracks:
@@ -174,22 +180,14 @@ class Interpolator:
             if track.constraint is None:
                 paths.append(polyline)
                 closed.append(track.closed)
-            elif part_total > 0 and track_total[t] / part_total >= APPEAR_THRESHOLD:
+            elif held and track_share[t] >= APPEAR_THRESHOLD:
                 kind, flip = model.constraint_info[t]
                 constraints.append(ConstraintAt(polyline, kind, flip))  # type: ignore[arg-type]
-        fill = tuple(float(c) for c in normalised @ model.fills[p])
-        material = model.materials[p][int(np.argmax(normalised))]
         return ShapeAt(
             part_id=part.id, paths=paths, closed=closed, kind=part.kind, fill_rule=part.fill_rule,
-            fill=fill, stroke=part.stroke, material=material,  # type: ignore[arg-type]
+            fill=tuple(fill), stroke=part.stroke, material=material,  # type: ignore[arg-type]
             depth=depth, opacity=opacity, constraints=constraints,
         )
-
-
-def _rotated(points: np.ndarray, rotation: np.ndarray) -> np.ndarray:
-    """(N, 2) points times a 2x2 rotation, written out (no BLAS call for a tiny matrix)."""
-    x, y = points[:, 0], points[:, 1]
-    return np.stack([rotation[0, 0] * x + rotation[0, 1] * y, rotation[1, 0] * x + rotation[1, 1] * y], axis=1)
 
 
 _CACHE: dict[int, tuple[weakref.ref[Document], Interpolator]] = {}

@@ -39,6 +39,8 @@ class PoleTracks:
     points: np.ndarray  # (n,) rows of these points in PreparedModel.samples
     point_base: np.ndarray  # (n,) dense_start of each point's curve
     point_count: np.ndarray  # (n,) dense_count of each point's curve
+    doubled: np.ndarray  # (sum 2 M_i + 1,) complex x + iy: each curve twice over, then its first sample
+    doubled_base: np.ndarray  # (n,) offset of each point's curve in ``doubled``
 
 
 @dataclass
@@ -59,6 +61,7 @@ class PreparedModel:
     point_track: np.ndarray  # (N,)
     point_part: np.ndarray  # (N,)
     samples: np.ndarray  # (V, N, 2) anchor-relative aligned samples (pole views: closed tracks unset)
+    complex_samples: np.ndarray  # (V, N) the same as x + iy (a view of ``samples``: a turn is one multiply)
     drawn_order: np.ndarray  # (N,) permutation giving each path its drawn direction back
     pole_tracks: dict[int, PoleTracks]
     spans_depth: bool
@@ -130,7 +133,7 @@ def _assemble(orientations: list[tuple[float, float]], prepared: list[tuple[int,
                 constraint_info[first + local] = data.constraint_info[local]
         for v, curves in data.pole_curves.items():
             pole_items.setdefault(v, []).extend((first + curve.track, curve) for curve in curves)
-    samples = np.concatenate(blocks, axis=1) if blocks else np.zeros((v_count, 0, 2))
+    samples = np.ascontiguousarray(np.concatenate(blocks, axis=1) if blocks else np.zeros((v_count, 0, 2)), dtype=np.float64)
     point_track = np.repeat(np.arange(len(tracks)), [t.count for t in tracks]).astype(np.int64)
     point_part = np.array([t.part for t in tracks], dtype=np.int64)[point_track] if tracks else np.zeros(0, np.int64)
     anchors = np.array([data.anchor for _, _, data in prepared]).reshape(len(prepared), 3)
@@ -143,7 +146,8 @@ def _assemble(orientations: list[tuple[float, float]], prepared: list[tuple[int,
         fills=np.array([d.fills for _, _, d in prepared], dtype=float).reshape(len(prepared), v_count, 4),
         materials=[d.materials for _, _, d in prepared], anchors=anchors, tracks=tracks,
         track_holds=np.array(track_holds, dtype=bool).reshape(len(tracks), v_count),
-        point_track=point_track, point_part=point_part, samples=samples, drawn_order=_drawn_order(tracks),
+        point_track=point_track, point_part=point_part, samples=samples, complex_samples=as_complex(samples),
+        drawn_order=_drawn_order(tracks),
         pole_tracks={v: _pole_tracks(items, tracks) for v, items in pole_items.items()},
         spans_depth=spans_depth(orientations), scale=1.0 + extent, constraint_info=constraint_info,
     )
@@ -155,8 +159,11 @@ def _pole_tracks(items: list[tuple[int, Any]], tracks: list[Track]) -> PoleTrack
     oversampling = counts / np.array(point_counts)
     starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
     gather = np.repeat(np.arange(len(items)), point_counts).astype(np.int64)
+    dense = np.vstack([curve.dense for _, curve in items])
+    doubled = [np.concatenate([curve.dense, curve.dense, curve.dense[:1]]) for _, curve in items]
+    doubled_starts = np.cumsum(2 * counts + 1) - (2 * counts + 1)
     return PoleTracks(
-        dense=np.vstack([curve.dense for _, curve in items]),
+        dense=dense,
         dense_start=starts,
         dense_count=counts,
         tables=np.array([curve.table for _, curve in items]),
@@ -168,7 +175,14 @@ def _pole_tracks(items: list[tuple[int, Any]], tracks: list[Track]) -> PoleTrack
         gather=gather, point_base=starts[gather], point_count=counts[gather],
         step=np.concatenate([np.arange(n) * oversampling[k] for k, n in enumerate(point_counts)]),
         points=np.concatenate([np.arange(tracks[t].start, tracks[t].start + tracks[t].count) for t, _ in items]),
+        doubled=as_complex(np.ascontiguousarray(np.vstack(doubled), dtype=np.float64)),
+        doubled_base=doubled_starts[gather],
     )
+
+
+def as_complex(points: np.ndarray) -> np.ndarray:
+    """(..., N, 2) float64 points as (..., N) complex x + iy, sharing their memory."""
+    return np.ascontiguousarray(points, dtype=np.float64).view(np.complex128)[..., 0]
 
 
 def _drawn_order(tracks: list[Track]) -> np.ndarray:

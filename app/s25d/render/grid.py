@@ -110,31 +110,54 @@ def pack_parts(
     its fill rule (default "nonzero"; the shaders sign the distance to the contour by it). Patches cover
     only the part of each rectangle inside ``viewport`` (x0, y0, x1, y1), so a part that is
     half off screen costs half the grid and one wholly off screen costs none.
+
+    The texels are the records, then every part's segments, then every part's constraint
+    points (each record gives its part's ranges). Cells, clipping, patch levels and triangle
+    counts are computed for all parts at once; only a part larger than one patch
+    (``max_level`` cells) on a side is split in a Python step of its own.
     """
     count = len(samples)
-    records = np.zeros((count * RECORD_TEXELS, 4), dtype=np.float64)
-    chunks = [records]
-    cursor = len(records)
-    patch_rects, patch_parts, draws, triangles = [], [], [], []
-    for k, (s, rect, extra) in enumerate(zip(samples, rects, extras)):
-        seg_texels = s.segments.reshape(-1, 4)
-        row = k * RECORD_TEXELS
-        records[row] = (cursor, len(s.segments), cursor + len(seg_texels), len(s.constraints))
-        records[row + 1] = rect
-        cell = part_cell(rect, grid)
-        records[row + 2] = (*extra, cell)
-        records[row + 3, 0] = float(fill_rules is not None and fill_rules[k] == "evenodd")
-        chunks.extend([seg_texels, s.constraints.reshape(-1, 4)])
-        cursor += len(seg_texels) + len(s.constraints)
-        visible = rect if viewport is None else clip_rect(rect, viewport)
-        rs = split_rect(visible, cell, grid) if visible is not None else np.zeros((0, 4))
-        draws.append(draw_ranges(rs, sum(len(r) for r in patch_rects), cell, grid))
-        triangles.append(sum(2 * lx * ly for lx, ly in (patch_level(r[2] - r[0], r[3] - r[1], cell, grid) for r in rs)))
-        patch_rects.append(rs)
-        patch_parts.append(np.full(len(rs), k, dtype=np.int32))
-    texels = np.vstack(chunks).astype(np.float32)
-    patches = np.zeros(sum(len(r) for r in patch_rects), dtype=PATCH_DTYPE)
-    if patch_rects:
-        patches["rect"] = np.vstack(patch_rects)
-        patches["part"] = np.concatenate(patch_parts)
+    if count == 0:
+        return ShadedParts(np.zeros((0, 4), np.float32), np.zeros(0, dtype=PATCH_DTYPE), [], samples, [])
+    box = np.asarray(rects, dtype=np.float64).reshape(count, 4)
+    seg_counts = np.array([len(s.segments) for s in samples], dtype=np.int64)
+    con_counts = np.array([len(s.constraints) for s in samples], dtype=np.int64)
+    seg_first = count * RECORD_TEXELS + np.cumsum(2 * seg_counts) - 2 * seg_counts
+    con_first = count * RECORD_TEXELS + 2 * int(seg_counts.sum()) + np.cumsum(con_counts) - con_counts
+    longest = np.maximum(np.maximum(box[:, 2] - box[:, 0], box[:, 3] - box[:, 1]), 1e-6)
+    cells = np.minimum(grid.cell_px, longest / grid.min_level).astype(np.float32).astype(np.float64)
+    records = np.zeros((count, RECORD_TEXELS, 4), dtype=np.float64)
+    records[:, 0, 0], records[:, 0, 1] = seg_first, seg_counts
+    records[:, 0, 2], records[:, 0, 3] = con_first, con_counts
+    records[:, 1] = box
+    records[:, 2, :3] = np.asarray(extras, dtype=np.float64).reshape(count, 3)
+    records[:, 2, 3] = cells
+    if fill_rules is not None:
+        records[:, 3, 0] = [float(rule == "evenodd") for rule in fill_rules]
+    texels = np.concatenate(
+        [records.reshape(-1, 4)] + [s.segments.reshape(-1, 4) for s in samples] + [s.constraints.reshape(-1, 4) for s in samples]
+    ).astype(np.float32)
+
+    visible = box.copy()
+    if viewport is not None:
+        visible[:, :2] = np.maximum(visible[:, :2], viewport[:2])
+        visible[:, 2:] = np.minimum(visible[:, 2:], viewport[2:])
+    shown = (visible[:, 2] > visible[:, 0]) & (visible[:, 3] > visible[:, 1])
+    span = grid.max_level * cells
+    splits = np.maximum(1, np.ceil((visible[:, 2:] - visible[:, :2]) / span[:, None]))
+    single = shown & (splits.max(axis=1) == 1)
+    pieces = [visible[k:k + 1] if single[k] else split_rect(tuple(visible[k]), float(cells[k]), grid) if shown[k]
+              else np.zeros((0, 4)) for k in range(count)] if not single.all() else None
+    patch_rects = visible if pieces is None else np.concatenate(pieces)
+    per_part = np.ones(count, dtype=np.int64) if pieces is None else np.array([len(r) for r in pieces], dtype=np.int64)
+    owner = np.repeat(np.arange(count), per_part)
+    levels = np.clip(np.ceil((patch_rects[:, 2:] - patch_rects[:, :2]).astype(np.float32) / cells[owner, None].astype(np.float32)),
+                     1, grid.max_level).astype(np.int64)
+    triangles = np.bincount(owner, weights=2 * levels[:, 0] * levels[:, 1], minlength=count).astype(np.int64).tolist()
+    first = (np.cumsum(per_part) - per_part).tolist()
+    draws = [[] if n == 0 else [(f, 1)] if n == 1 else draw_ranges(pieces[k], f, float(cells[k]), grid)  # type: ignore[index]
+             for k, (f, n) in enumerate(zip(first, per_part.tolist()))]
+    patches = np.zeros(len(patch_rects), dtype=PATCH_DTYPE)
+    patches["rect"] = patch_rects
+    patches["part"] = owner
     return ShadedParts(texels, patches, draws, samples, triangles)
