@@ -105,19 +105,20 @@ class FillPass:
         self.fan_vao.bind()
         GL.glDrawArrays(GL.GL_TRIANGLES, triangles[0], triangles[1])
 
-    def fringe_solid(self, fringe: tuple[int, int], fill_rule: str, color: np.ndarray) -> None:
-        """The anti-aliased edge of a solid shape or stroke in its premultiplied ``color``."""
+    def fringe_solid(self, fringe: tuple[int, int], fill_rule: str, color: np.ndarray, strip: bool = False) -> None:
+        """The anti-aliased edge of a solid shape or stroke in its premultiplied ``color``;
+        ``strip``: a fill's fringe (one triangle strip, fringe.fill_fringes), else triangles."""
         if fringe[1] == 0:
             return
         begin_fringe(fill_rule)
         self.fringe_program.use()
         GL.glUniform4f(self.fringe_program.location("u_color"), *(float(c) for c in color))
-        self.draw_fringe(fringe)
+        self.draw_fringe(fringe, strip)
 
-    def draw_fringe(self, fringe: tuple[int, int]) -> None:
-        """Draw a fringe range with the current program and state."""
+    def draw_fringe(self, fringe: tuple[int, int], strip: bool = False) -> None:
+        """Draw a fringe range with the current program and state (``strip``: see fringe_solid)."""
         self.fringe_vao.bind()
-        GL.glDrawArrays(GL.GL_TRIANGLES, fringe[0], fringe[1])
+        GL.glDrawArrays(GL.GL_TRIANGLE_STRIP if strip else GL.GL_TRIANGLES, fringe[0], fringe[1])
 
     def cover_solid(self, first: int, fill_rule: str) -> None:
         """Fill the stencilled shape with the colour of cover quad ``first``."""

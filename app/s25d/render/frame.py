@@ -19,7 +19,7 @@ from s25d.render.host_block import GridSettings
 from s25d.model.document import Stroke
 from s25d.render.polyline import Rings, decimate_for_screen, decimate_rings
 from s25d.render.fringe import FLOATS as FRINGE_FLOATS
-from s25d.render.fringe import fill_fringes, miter_normals, stroke_fringe
+from s25d.render.fringe import fill_fringes, fringe_strip_lengths, miter_normals, stroke_fringe
 from s25d.render.strokes import stroke_triangles
 
 FILL_STEP_PX = 6.0  # stencil contour: a vertex every 6 px (final image) or 8 degrees of turning
@@ -187,6 +187,10 @@ class FillOutlines:
     flips: list[np.ndarray]  # per ring of the shape: filled on its right (contour.inward_right_sides)
     fans: np.ndarray  # (3T, 2) stencil fan triangles of every shape, shape after shape
     fan_ranges: list[tuple[int, int]]  # per shape, into ``fans``
+    thin: Rings | None = None  # every shape's stencil rings in one array, shape after shape
+    ring_owner: np.ndarray | None = None  # (R,) the shape of each ring of ``thin``
+    ring_flips: np.ndarray | None = None  # (R,) filled on the ring's right
+    offsets: np.ndarray | None = None  # (N, 2) miter normals of ``thin``'s points (fringe.miter_normals)
 
 
 def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float, inset_px: float = 0.0) -> FillOutlines:
@@ -234,7 +238,8 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
         ring_flips[mine] = flips[index]
     # Fans: anchored at the first point of each shape's first ring of three or more points, over
     # the rings moved inward by ``inset_px`` (the fringe shades the half pixel inside the contour).
-    corners = thin.points - miter_normals(thin, ring_flips) * inset_px if inset_px else thin.points
+    offsets = miter_normals(thin, ring_flips)  # the stencil inset now, the fringes later
+    corners = thin.points - offsets * inset_px if inset_px else thin.points
     usable = thin.lengths[ring_of] >= 3
     shape_of_point = owner[ring_of]
     first_usable = np.full(count, len(thin.points) - 1, dtype=np.int64)
@@ -249,22 +254,24 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     fan_first = np.cumsum(fan_counts) - fan_counts
     for index in set(owners):
         fan_ranges[index] = (int(fan_first[index]), int(fan_counts[index]))
-    return FillOutlines(rings, rects, flips, fans, fan_ranges)
+    return FillOutlines(rings, rects, flips, fans, fan_ranges, thin, owner, ring_flips, offsets)
 
 
-def add_fill_fringes(builder: FrameBuilder, fringes: list[tuple[PartDraw, list[np.ndarray], np.ndarray]]) -> None:
-    """Every fill's fringe in one batch (fringe.fill_fringes), each part given its range; the
-    vertices of a shaded part carry its shaded index."""
-    if not fringes:
+def add_fill_fringes(builder: FrameBuilder, outlines: FillOutlines, parts_by_shape: dict[int, PartDraw]) -> None:
+    """Every fill's fringe in one batch, one triangle strip (fringe.fill_fringes) over the
+    stencil rings and their miter normals of ``outlines``; each part is given its range of
+    whole rings, and the vertices of a shaded part carry its shaded index."""
+    thin, owner = outlines.thin, outlines.ring_owner
+    if thin is None or owner is None or not len(thin.points):
         return
-    rings = [ring for _, part_rings, _ in fringes for ring in part_rings]
-    flips = np.concatenate([np.asarray(flips, dtype=bool) for _, _, flips in fringes])
-    owners = np.concatenate([np.full(len(r), float(max(p.shaded_index, 0))) for p, r, _ in fringes])
-    first, _ = builder.add_fringe(fill_fringes(Rings.of(rings), flips, owners))
-    for part, part_rings, _ in fringes:
-        count = 6 * sum(len(ring) for ring in part_rings)
-        part.fringe = (first, count)
-        first += count
+    shaded_index = np.zeros(len(outlines.rings))
+    for index, part in parts_by_shape.items():
+        shaded_index[index] = max(part.shaded_index, 0)
+    first, _ = builder.add_fringe(fill_fringes(thin, outlines.ring_flips, shaded_index[owner], offsets=outlines.offsets))
+    per_shape = np.bincount(owner, weights=fringe_strip_lengths(thin.lengths), minlength=len(outlines.rings))
+    starts = first + np.cumsum(per_shape) - per_shape
+    for index, part in parts_by_shape.items():
+        part.fringe = (int(starts[index]), int(per_shape[index]))
 
 
 def build_frame(
@@ -287,7 +294,7 @@ def build_frame(
     parts: list[PartDraw] = []
     shaded_shapes: list[ShapeAt] = []
     shaded_flips: list[np.ndarray | None] = []
-    fringes: list[tuple[PartDraw, list[np.ndarray], np.ndarray]] = []
+    fringes: dict[int, PartDraw] = {}  # shape index -> its part, for the shapes with rings
     rects: list[tuple[float, float, float, float]] = []
     outlines = fill_outlines(view, camera, FILL_STEP_PX * supersampling, COVER_MARGIN_PX * supersampling, STENCIL_INSET_PX)
     fans_first, _ = builder.add_triangles(outlines.fans)
@@ -320,9 +327,9 @@ def build_frame(
         if rings:
             first, length = outlines.fan_ranges[index]
             part.fan = (fans_first + first, length)
-            fringes.append((part, rings, flips))
+            fringes[index] = part
         parts.append(part)
-    add_fill_fringes(builder, fringes)
+    add_fill_fringes(builder, outlines, fringes)
     samples = contour_samples_many(
         shaded_shapes, camera, segment_px * supersampling, CONSTRAINT_STEP_PX * supersampling, shaded_flips
     )

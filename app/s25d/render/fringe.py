@@ -52,7 +52,7 @@ def _quads(
 def fill_fringe(
     rings: list[np.ndarray], fill_rule: str, part: int = 0, width: float = FRINGE_PX, flips: np.ndarray | None = None
 ) -> np.ndarray:
-    """Fringe vertices (V, 6) around every ring of a filled shape."""
+    """Fringe vertices (V, 6) around every ring of a filled shape, one triangle strip (see fill_fringes)."""
     if not rings:
         return np.zeros((0, FLOATS))
     if flips is None:
@@ -60,17 +60,48 @@ def fill_fringe(
     return fill_fringes(Rings.of(rings), flips, np.full(len(rings), float(part)), width)
 
 
-def fill_fringes(rings: Rings, flips: np.ndarray, parts: np.ndarray, width: float = FRINGE_PX) -> np.ndarray:
-    """Fringe vertices of many closed rings at once, ring by ring (6 per ring vertex), with a
-    fixed number of numpy calls; ``flips`` (see contour.outward_normals) and ``parts`` (the
-    shaded-part index the vertices carry) are given per ring."""
+def fill_fringes(
+    rings: Rings, flips: np.ndarray, parts: np.ndarray, width: float = FRINGE_PX, offsets: np.ndarray | None = None
+) -> np.ndarray:
+    """Fringe vertices of many closed rings at once as one triangle strip, with a fixed number
+    of numpy calls; ``flips`` (see contour.outward_normals) and ``parts`` (the shaded-part index
+    the vertices carry) are given per ring, ``offsets`` (``miter_normals``) when already known.
+
+    Every ring point gives two vertices, outer then inner (2 per point where separate
+    triangles took 6); ring r is the strip (o0, i0, o1, i1, ..., o0, i0) after a pair (the
+    previous ring's i0, this ring's o0) whose triangles are degenerate, so any range of whole
+    rings (a part's) draws on its own as GL_TRIANGLE_STRIP: 2 (n + 2) vertices per ring. The
+    triangles are those of the quads (inner0, outer0, outer1), (inner0, outer1, inner1) per edge.
+    """
     if not len(rings.points):
         return np.zeros((0, FLOATS))
-    offsets = miter_normals(rings, flips)
+    if offsets is None:
+        offsets = miter_normals(rings, flips)
+    count, ring_count = len(rings.points), len(rings.lengths)
     unit = offsets / np.maximum(np.hypot(offsets[:, 0], offsets[:, 1]), 1e-12)[:, None]
-    part = np.asarray(parts, dtype=np.float64)[rings.ring_of()]
-    following = rings.following
-    return _quads(rings.points, following(rings.points), offsets, following(offsets), part, width, unit, following(unit))
+    ring_of = rings.ring_of()
+    pairs = np.empty((count + 2 * ring_count, 2, FLOATS))
+    at = np.arange(count) + 2 * ring_of + 1  # the pair of each point
+    pairs[at, 0, 0:2] = rings.points + offsets * width
+    pairs[at, 1, 0:2] = rings.points - offsets * width
+    pairs[at, 0, 2:4] = unit
+    pairs[at, 1, 2:4] = unit
+    pairs[at, 0, 4] = width
+    pairs[at, 1, 4] = -width
+    pairs[at, :, 5] = np.asarray(parts, dtype=np.float64)[ring_of][:, None]
+    ring_index = np.arange(ring_count)
+    firsts = at[rings.starts]
+    pairs[rings.starts + rings.lengths + 2 * ring_index + 1] = pairs[firsts]  # closing pair
+    joins = rings.starts + 2 * ring_index
+    pairs[joins, 1] = pairs[firsts, 0]
+    pairs[joins[1:], 0] = pairs[firsts[:-1], 1]
+    pairs[joins[0], 0] = pairs[firsts[0], 0]
+    return pairs.reshape(-1, FLOATS)
+
+
+def fringe_strip_lengths(lengths: np.ndarray) -> np.ndarray:
+    """Vertices of each ring's strip in ``fill_fringes``."""
+    return 2 * (np.asarray(lengths, dtype=np.int64) + 2)
 
 
 def miter_normals(rings: Rings, flips: np.ndarray, limit: float = MITER_LIMIT) -> np.ndarray:

@@ -347,14 +347,14 @@ class Renderer:
         """Stencil a part's contour and cover it, solid or shaded (grid, sphere, fur)."""
         self.fill.stencil(part.fan, part.fill_rule)
         if part.fill == "solid":
-            self.fill.fringe_solid(part.fringe, part.fill_rule, part.color)
+            self.fill.fringe_solid(part.fringe, part.fill_rule, part.color, strip=True)
             self.fill.cover_solid(part.cover_first, part.fill_rule)
             return 3
         ranges = frame.shaded.draws[part.shaded_index]
         if mode == "normals":
             begin_fringe(part.fill_rule)
             self.shaded.normals_fringe_program().use()
-            self.fill.draw_fringe(part.fringe)
+            self.fill.draw_fringe(part.fringe, strip=True)
             begin_cover(part.fill_rule)
             self.shaded.normals_program().use()
             self.shaded.bind_inputs()
@@ -368,7 +368,7 @@ class Renderer:
         self.shaded.samples.bind(SAMPLES_UNIT)
         begin_fringe(part.fill_rule)
         self._use_with_values(self.shaded.shape_program(spec, fringe=True), spec, material.id, values, current_values)
-        self.fill.draw_fringe(part.fringe)
+        self.fill.draw_fringe(part.fringe, strip=True)
         begin_cover(part.fill_rule)
         self._use_with_values(self.shaded.shape_program(spec), spec, material.id, values, current_values)
         self.shaded.bind_inputs()
