@@ -129,15 +129,17 @@ def test_autosave_and_recovery_after_a_crash(qtbot, make_window, monkeypatch, tm
     assert len(load_document(target).parts) == 1
 
 
-def test_dropping_a_model_file_opens_it(qtbot, window):
+@pytest.mark.parametrize("onto", ["window", "viewport"])
+def test_dropping_a_model_file_opens_it(qtbot, window, onto):
+    target = window if onto == "window" else window.viewport  # the viewport is a QWindow of its own
     bunny = Path(__file__).resolve().parents[2] / "samples" / "bunny.s25d"
     data = QMimeData()
     data.setUrls([QUrl.fromLocalFile(str(bunny))])
     enter = QDragEnterEvent(QPoint(300, 300), Qt.DropAction.CopyAction, data, Qt.MouseButton.LeftButton, NO_MODS)
-    QApplication.sendEvent(window, enter)
+    QApplication.sendEvent(target, enter)
     assert enter.isAccepted()
     drop = QDropEvent(QPointF(300, 300), Qt.DropAction.CopyAction, data, Qt.MouseButton.LeftButton, NO_MODS)
-    QApplication.sendEvent(window, drop)
+    QApplication.sendEvent(target, drop)
     assert window.editor.path == bunny and len(window.editor.doc.parts) == 17
     assert window.parts_dock.model.rowCount() == 17
 

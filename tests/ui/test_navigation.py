@@ -85,17 +85,24 @@ def test_the_viewport_redraws_only_on_change(qtbot, window):
     qtbot.waitUntil(lambda: viewport.frames_drawn > frames, timeout=3000)
 
 
-def test_the_viewport_is_multisampled(qtbot, window):
+def test_the_viewport_is_multisampled_on_a_gpu_only(qtbot, window):
     from OpenGL import GL
+    from PyQt6.QtOpenGL import QOpenGLWindow
+
+    from s25d.ui.viewport import surface_samples
 
     viewport = window.viewport
+    assert isinstance(viewport, QOpenGLWindow) and window.centralWidget() is viewport.widget
     viewport.makeCurrent()
     try:
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, viewport.defaultFramebufferObject())
-        assert int(GL.glGetIntegerv(GL.GL_SAMPLES)) == 4
+        samples = int(GL.glGetIntegerv(GL.GL_SAMPLES))
     finally:
         viewport.doneCurrent()
-    assert viewport.gl_renderer_string  # the GL context Qt gave the widget
+    software = any(name in viewport.gl_renderer_string.lower() for name in ("llvmpipe", "softpipe", "swrast"))
+    assert samples == (0 if software else 4)  # single-sampled on a software renderer: the fringes suffice
+    assert surface_samples("llvmpipe (LLVM 15.0.6, 256 bits)") == 0
+    assert surface_samples("NVIDIA GeForce RTX 3060/PCIe/SSE2") == 4
 
 
 def test_an_animated_material_keeps_the_viewport_redrawing(qtbot, window):

@@ -37,7 +37,7 @@ class MainWindow(QMainWindow):
         self.editor = Editor(parent=self)
         self.effects = load_effects()
         self.viewport = Viewport(self.editor, self.effects, self)
-        self.setCentralWidget(self.viewport)
+        self.setCentralWidget(self.viewport.widget)
         self.files = FileController(self, self.editor, self.settings, recovery_dir)
         self.exports = ExportActions(self, self.editor, self.viewport)
         self.status_label = QLabel("Ready")

@@ -1,9 +1,18 @@
-"""The 3D viewport: a multisampled QOpenGLWidget that draws the model and the editing overlays.
+"""The 3D viewport: a QOpenGLWindow that draws the model and the editing overlays.
 
-The model is drawn by the same renderer as ``s25d render`` into Qt's framebuffer; tools,
-selection, control points and the view cube are painted over it with QPainter. It redraws
-only when the document, the selection, the orientation or the camera change (or on a
+The model is drawn by the same renderer as ``s25d render`` into the window's own framebuffer;
+tools, selection, control points and the view cube are painted over it with QPainter. It
+redraws only when the document, the selection, the orientation or the camera change (or on a
 timer while an animated effect is shown).
+
+It is a QOpenGLWindow embedded in the main window by ``QWidget.createWindowContainer`` (the
+``widget`` attribute), not a QOpenGLWidget: a frame goes to the screen by a buffer swap,
+where a QOpenGLWidget's goes through Qt's widget composition (a read back into the backing
+store, then a copy to the X window), which on a software renderer cost more than drawing the
+model (docs/PERFORMANCE.md). Mouse, wheel and key events arrive on this window; drops on it
+go to the main window. The surface is multisampled (4) on a GPU and single-sampled on a
+software renderer, where multisampling is slow and the renderer's edge fringes already
+anti-alias the model.
 
 Mouse: left goes to the active tool (or the view cube); middle drag or Alt+left orbits
 (a trackball in pitch/yaw: 2.5D models turn in those two angles); right drag or
@@ -12,14 +21,28 @@ Shift+middle pans; the wheel zooms at the cursor.
 from __future__ import annotations
 
 import copy
+import functools
 import time
 
 import numpy as np
 from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
-from PyQt6.QtCore import QPointF, Qt, QTimer, pyqtSignal
-from PyQt6.QtGui import QColor, QKeyEvent, QMouseEvent, QPainter, QPainterPath, QPen, QWheelEvent
-from PyQt6.QtOpenGLWidgets import QOpenGLWidget
+from PyQt6.QtCore import QCoreApplication, QEvent, QPointF, Qt, QTimer, pyqtSignal
+from PyQt6.QtGui import (
+    QColor,
+    QImage,
+    QKeyEvent,
+    QMouseEvent,
+    QOffscreenSurface,
+    QOpenGLContext,
+    QPainter,
+    QPainterPath,
+    QPen,
+    QSurfaceFormat,
+    QWheelEvent,
+)
+from PyQt6.QtOpenGL import QOpenGLWindow
+from PyQt6.QtWidgets import QWidget
 
 from s25d.model.interpolate import interpolate_view
 from s25d.render.renderer import Renderer
@@ -40,17 +63,36 @@ CLICK_SLOP_PX = 3.0
 ANIMATION_INTERVAL_MS = 33
 BACKGROUND = (0.93, 0.93, 0.95, 1.0)
 SELECTION_COLOR = QColor(30, 120, 230)
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast")
+DRAG_EVENTS = (QEvent.Type.DragEnter, QEvent.Type.DragMove, QEvent.Type.DragLeave, QEvent.Type.Drop)
 
 
-def reset_gl_state_for_qpainter() -> None:
-    """Unbind what the renderer leaves bound that Qt's GL paint engine does not reset itself."""
-    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
-    GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, 0)
-    GL.glBindBuffer(GL.GL_UNIFORM_BUFFER, 0)
-    GL.glBindBuffer(GL.GL_TEXTURE_BUFFER, 0)
-    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
-    GL.glActiveTexture(GL.GL_TEXTURE0)
-    GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+@functools.cache
+def probe_gl_renderer() -> str:
+    """GL_RENDERER of a context made with Qt's default format (before the viewport has one)."""
+    context = QOpenGLContext()
+    context.setFormat(QSurfaceFormat.defaultFormat())
+    surface = QOffscreenSurface()
+    surface.setFormat(context.format())
+    surface.create()
+    if not context.create() or not context.makeCurrent(surface):
+        return ""
+    try:
+        return GL.glGetString(GL.GL_RENDERER).decode()
+    finally:
+        context.doneCurrent()
+
+
+def surface_samples(gl_renderer: str) -> int:
+    """Samples per pixel of the viewport's surface: 4 on a GPU, none on a software renderer."""
+    return 0 if any(name in gl_renderer.lower() for name in SOFTWARE_RENDERERS) else 4
+
+
+def viewport_format() -> QSurfaceFormat:
+    """Qt's default format (configure_qt_gl) with the sample count for this machine's GL."""
+    fmt = QSurfaceFormat(QSurfaceFormat.defaultFormat())
+    fmt.setSamples(surface_samples(probe_gl_renderer()))
+    return fmt
 
 
 def over(color: tuple, backdrop: tuple) -> tuple[float, float, float, float]:
@@ -59,15 +101,23 @@ def over(color: tuple, backdrop: tuple) -> tuple[float, float, float, float]:
     return tuple(float(c) * alpha + float(b) * (1.0 - alpha) for c, b in zip(color[:3], backdrop[:3])) + (1.0,)
 
 
-class Viewport(QOpenGLWidget):
-    """Draws the interpolated model at the editor's orientation and routes mouse gestures."""
+class Viewport(QOpenGLWindow):
+    """Draws the interpolated model at the editor's orientation and routes mouse gestures.
+
+    ``widget`` is the container to put in a widget layout (it takes the keyboard focus
+    for this window and sets the minimum size).
+    """
 
     statusMessage = pyqtSignal(str)
     toolChanged = pyqtSignal(str)
     effectErrorsChanged = pyqtSignal()  # an effect failed to compile (renderer.effect_errors grew)
 
-    def __init__(self, editor: Editor, effects=None, parent=None) -> None:  # noqa: ANN001 - an EffectRegistry
-        super().__init__(parent)
+    def __init__(self, editor: Editor, effects=None, parent: QWidget | None = None) -> None:  # noqa: ANN001 - an EffectRegistry
+        super().__init__(QOpenGLWindow.UpdateBehavior.NoPartialUpdate)
+        self.setFormat(viewport_format())
+        self.widget = QWidget.createWindowContainer(self, parent)
+        self.widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.widget.setMinimumSize(320, 240)
         self.editor = editor
         self.effects = effects
         self.renderer: Renderer | None = None
@@ -88,9 +138,6 @@ class Viewport(QOpenGLWidget):
         self.animation = QTimer(self)
         self.animation.setInterval(ANIMATION_INTERVAL_MS)
         self.animation.timeout.connect(self.update)
-        self.setMouseTracking(True)
-        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-        self.setMinimumSize(320, 240)
         editor.changed.connect(self.update)
         editor.selectionChanged.connect(self.update)
         editor.orientationChanged.connect(self.update)
@@ -139,8 +186,8 @@ class Viewport(QOpenGLWidget):
     # GL ----------------------------------------------------------------------------
     def initializeGL(self) -> None:
         self.gl_renderer_string = GL.glGetString(GL.GL_RENDERER).decode()
-        # Qt's framebuffer is already multisampled (configure_qt_gl asks for 4 samples), so the
-        # renderer draws straight into it and the QPainter overlays get the same antialiasing.
+        # The renderer draws straight into the window's framebuffer: its edge fringes
+        # anti-alias the model, and on a GPU the surface's 4 samples smooth the overlays too.
         self.renderer = Renderer(self.effects, samples=0)
         self.context().aboutToBeDestroyed.connect(self._release_gl)
 
@@ -156,11 +203,32 @@ class Viewport(QOpenGLWidget):
 
     def paintGL(self) -> None:
         start = time.perf_counter()
+        self._draw()
+        self.frames_drawn += 1
+        self.last_frame_ms = (time.perf_counter() - start) * 1e3
+
+    def repaint(self) -> None:
+        """Draw and swap now (QWidget.repaint's counterpart; update() schedules it)."""
+        self.update()
+        QCoreApplication.sendEvent(self, QEvent(QEvent.Type.UpdateRequest))
+
+    def grabFramebuffer(self) -> QImage:
+        """The picture as it is now, drawn afresh (the back buffer is undefined after a swap)."""
+        if not self.isValid():
+            return QImage()
+        self.makeCurrent()
+        try:
+            self._draw()
+            return super().grabFramebuffer()
+        finally:
+            self.doneCurrent()
+
+    def _draw(self) -> None:
         doc = self.editor.doc
         view = interpolate_view(doc, self.editor.pitch, self.editor.yaw)
         shown = copy.copy(doc)  # the editor's backdrop shows through a transparent background
         shown.background = over(doc.background, BACKGROUND)
-        ratio = self.devicePixelRatioF()
+        ratio = self.devicePixelRatio()
         camera = self.camera.render_camera()
         if ratio != 1.0:
             camera = type(camera)(camera.center, camera.scale * ratio, round(camera.width * ratio), round(camera.height * ratio))
@@ -169,13 +237,10 @@ class Viewport(QOpenGLWidget):
         if len(self.renderer.effect_errors) != errors_before:
             QTimer.singleShot(0, self.effectErrorsChanged.emit)
         self._update_animation(view)
-        reset_gl_state_for_qpainter()
-        self.frames_drawn += 1
         painter = QPainter(self)
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
         self._paint_overlays(painter)
         painter.end()
-        self.last_frame_ms = (time.perf_counter() - start) * 1e3
 
     def clock(self) -> float:
         """Seconds since the viewport started: the time animated effects see."""
@@ -255,7 +320,15 @@ class Viewport(QOpenGLWidget):
         seen = f"{face} face   " if face else ""
         return f"pitch {self.editor.pitch:.0f}°  yaw {self.editor.yaw:.0f}°   {seen}{name}"
 
-    # mouse -------------------------------------------------------------------------
+    # events ------------------------------------------------------------------------
+    def event(self, event: QEvent) -> bool:
+        """Drags over the viewport are the main window's (it opens dropped files)."""
+        if event.type() in DRAG_EVENTS:
+            target = self.widget.window()
+            if target is not self.widget and target.acceptDrops():
+                return QCoreApplication.sendEvent(target, event)
+        return super().event(event)
+
     def mousePressEvent(self, event: QMouseEvent) -> None:
         self._last = self._press = event.position()
         button, alt = event.button(), bool(event.modifiers() & Qt.KeyboardModifier.AltModifier)
