@@ -136,39 +136,61 @@ def contour_samples_many(
     segment_px: float = SEGMENT_PX,
     constraint_step_px: float = CONSTRAINT_STEP_PX,
     flips: list[np.ndarray | None] | None = None,
+    pixels: tuple[Rings, np.ndarray] | None = None,
 ) -> list[ContourSamples]:
     """``contour_samples`` of many shapes at once, the same arrays: every ring of every shape
     is measured, resampled and given normals by a fixed number of numpy calls (polyline.Rings),
-    which is what keeps the per-frame CPU stage small with many parts."""
+    which is what keeps the per-frame CPU stage small with many parts.
+
+    ``pixels``: the shapes' closed rings of three or more points already in window pixels,
+    with the shape (index into ``shapes``) of each ring, when the caller has them."""
     flips = flips if flips is not None else [None] * len(shapes)
-    paths, owners = [], []
-    for k, shape in enumerate(shapes):
-        for path, closed in zip(shape.paths, shape.closed):
-            if closed and len(path) >= 3:
-                paths.append(path)
-                owners.append(k)
-    raw = Rings.of(paths)
-    px = Rings(camera.to_pixels(raw.points), raw.starts, raw.lengths)
-    counts = segment_counts(px.perimeters(), segment_px)
-    rings = px.resampled(counts)
-    owner = np.array(owners, dtype=np.int64)
-    ring_flips = np.zeros(len(paths), dtype=bool)
-    resampled = rings.split(rings.points)
-    for k, shape in enumerate(shapes):
-        mine = np.flatnonzero(owner == k)
-        given = flips[k]
-        if len(mine):
-            known = given is not None and len(given) == len(mine)
-            ring_flips[mine] = given if known else inward_right_sides([resampled[i] for i in mine], shape.fill_rule)
+    if pixels is None:
+        paths, owners = [], []
+        for k, shape in enumerate(shapes):
+            for path, closed in zip(shape.paths, shape.closed):
+                if closed and len(path) >= 3:
+                    paths.append(path)
+                    owners.append(k)
+        raw = Rings.of(paths)
+        px = Rings(camera.to_pixels(raw.points), raw.starts, raw.lengths)
+        owner = np.array(owners, dtype=np.int64)
+    else:
+        px, owner = pixels
+    edges = px.edge_lengths()
+    counts = segment_counts(np.bincount(px.ring_of(), weights=edges, minlength=len(px.lengths)), segment_px)
+    rings = px.resampled(counts, edges)
+    # Rings are stored shape after shape: a shape's flips are a slice (given, else probed).
+    ring_counts = np.bincount(owner, minlength=len(shapes)).tolist() if len(owner) else [0] * len(shapes)
+    pieces: list[np.ndarray] = []
+    resampled: list[np.ndarray] | None = None
+    first = 0
+    for shape, given, n in zip(shapes, flips, ring_counts):
+        if n and given is not None and len(given) == n:
+            pieces.append(np.asarray(given, dtype=bool))
+        elif n:
+            resampled = resampled if resampled is not None else rings.split(rings.points)
+            pieces.append(np.asarray(inward_right_sides(resampled[first:first + n], shape.fill_rule), dtype=bool))
+        first += n
+    ring_flips = np.concatenate(pieces) if pieces else np.zeros(0, dtype=bool)
     normals = rings.vertex_normals(ring_flips)
     segments = np.hstack([rings.points, rings.following(rings.points), normals, rings.following(normals)])
-    rows = np.bincount(owner, weights=counts, minlength=len(shapes)).astype(np.int64) if len(paths) else np.zeros(len(shapes), np.int64)
+    rows = np.bincount(owner, weights=counts, minlength=len(shapes)).astype(np.int64) if len(owner) else np.zeros(len(shapes), np.int64)
     per_shape = split_rows(segments, rows)
+    per_constraints = constraint_points_many(shapes, camera, constraint_step_px)
+    return [ContourSamples(shape_segments.reshape(-1, 8), points) for shape_segments, points in zip(per_shape, per_constraints)]
+
+
+def constraint_points_many(shapes: list[ShapeAt], camera: Camera, step_px: float = CONSTRAINT_STEP_PX) -> list[np.ndarray]:
+    """Every shape's constraint points (C, 4), as ``constraint_points`` gives them stroke by
+    stroke (``np.zeros((0, 4))`` for a shape without any)."""
+    empty = np.zeros((0, 4))
+    if not any(shape.constraints for shape in shapes):
+        return [empty] * len(shapes)
     out = []
-    for shape, shape_segments in zip(shapes, per_shape):
-        points = [constraint_points(c, camera, constraint_step_px) for c in shape.constraints]
-        constraints = np.vstack(points) if points else np.zeros((0, 4))
-        out.append(ContourSamples(shape_segments.reshape(-1, 8), constraints))
+    for shape in shapes:
+        points = [constraint_points(c, camera, step_px) for c in shape.constraints]
+        out.append(np.vstack(points) if points else empty)
     return out
 
 

@@ -191,6 +191,20 @@ class FillOutlines:
     ring_owner: np.ndarray | None = None  # (R,) the shape of each ring of ``thin``
     ring_flips: np.ndarray | None = None  # (R,) filled on the ring's right
     offsets: np.ndarray | None = None  # (N, 2) miter normals of ``thin``'s points (fringe.miter_normals)
+    pixels: Rings | None = None  # the same rings before thinning (one per ring of ``thin``)
+
+    def shaded_pixels(self, shaded_of_shape: np.ndarray) -> tuple[Rings, np.ndarray] | None:
+        """The unthinned rings of the shapes with ``shaded_of_shape[shape] >= 0``, and each ring's
+        shaded index (contour.contour_samples_many's ``pixels``)."""
+        if self.pixels is None or self.ring_owner is None:
+            return None
+        shaded = shaded_of_shape[self.ring_owner]
+        chosen = shaded >= 0
+        if chosen.all():
+            return self.pixels, shaded
+        lengths = self.pixels.lengths[chosen]
+        points = self.pixels.points[chosen[self.pixels.ring_of()]]
+        return Rings(points, np.cumsum(lengths) - lengths, lengths), shaded[chosen]
 
 
 def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float, inset_px: float = 0.0) -> FillOutlines:
@@ -208,7 +222,8 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
                     owners.append(index)
                     paths.append(path)
     model = Rings.of(paths)
-    thin = Rings.of(decimate_rings(Rings(camera.to_pixels(model.points), model.starts, model.lengths), step_px))
+    pixels = Rings(camera.to_pixels(model.points), model.starts, model.lengths)
+    thin = Rings.of(decimate_rings(pixels, step_px))
     owner = np.array(owners, dtype=np.int64)
     per_ring = thin.split(thin.points)
     rings: list[list[np.ndarray]] = [[] for _ in range(count)]
@@ -229,13 +244,14 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     cross = thin.points[:, 0] * following[:, 1] - following[:, 0] * thin.points[:, 1]
     clockwise = np.bincount(ring_of, weights=cross, minlength=len(per_ring)) < 0.0
     ring_flips = np.zeros(len(per_ring), dtype=bool)
-    for index in set(owners):
-        mine = np.flatnonzero(owner == index)
-        rects[index] = (float(lo[index, 0] - margin_px), float(lo[index, 1] - margin_px),
-                        float(hi[index, 0] + margin_px), float(hi[index, 1] + margin_px))
-        shape_rings = rings[index]
-        flips[index] = clockwise[mine] if len(mine) == 1 else inward_right_sides(shape_rings, view.shapes[index].fill_rule)
-        ring_flips[mine] = flips[index]
+    ring_counts = np.bincount(owner, minlength=count)
+    ring_first = (np.cumsum(ring_counts) - ring_counts).tolist()  # rings are stored shape after shape
+    bounds = np.hstack([lo - margin_px, hi + margin_px]).tolist()
+    for index in sorted(set(owners)):
+        first, n = ring_first[index], int(ring_counts[index])
+        rects[index] = tuple(bounds[index])  # type: ignore[assignment]
+        flips[index] = clockwise[first:first + 1] if n == 1 else inward_right_sides(rings[index], view.shapes[index].fill_rule)
+        ring_flips[first:first + n] = flips[index]
     # Fans: anchored at the first point of each shape's first ring of three or more points, over
     # the rings moved inward by ``inset_px`` (the fringe shades the half pixel inside the contour).
     offsets = miter_normals(thin, ring_flips)  # the stencil inset now, the fringes later
@@ -251,10 +267,11 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     tris[:, 2] = thin.following(corners)
     fans = tris[usable].reshape(-1, 2)
     fan_counts = 3 * np.bincount(shape_of_point[usable], minlength=count)
-    fan_first = np.cumsum(fan_counts) - fan_counts
+    fan_first = (np.cumsum(fan_counts) - fan_counts).tolist()
+    fan_count = fan_counts.tolist()
     for index in set(owners):
-        fan_ranges[index] = (int(fan_first[index]), int(fan_counts[index]))
-    return FillOutlines(rings, rects, flips, fans, fan_ranges, thin, owner, ring_flips, offsets)
+        fan_ranges[index] = (fan_first[index], fan_count[index])
+    return FillOutlines(rings, rects, flips, fans, fan_ranges, thin, owner, ring_flips, offsets, pixels)
 
 
 def add_fill_fringes(builder: FrameBuilder, outlines: FillOutlines, parts_by_shape: dict[int, PartDraw]) -> None:
@@ -330,8 +347,12 @@ def build_frame(
             fringes[index] = part
         parts.append(part)
     add_fill_fringes(builder, outlines, fringes)
+    shaded_of_shape = np.full(len(view.shapes), -1, dtype=np.int64)
+    for index, part in fringes.items():
+        shaded_of_shape[index] = part.shaded_index
     samples = contour_samples_many(
-        shaded_shapes, camera, segment_px * supersampling, CONSTRAINT_STEP_PX * supersampling, shaded_flips
+        shaded_shapes, camera, segment_px * supersampling, CONSTRAINT_STEP_PX * supersampling, shaded_flips,
+        outlines.shaded_pixels(shaded_of_shape),
     )
     screen = (-COVER_MARGIN_PX, -COVER_MARGIN_PX, camera.width + COVER_MARGIN_PX, camera.height + COVER_MARGIN_PX)
     rules = [shape.fill_rule for shape in shaded_shapes]

@@ -217,13 +217,14 @@ class Rings:
         sign = np.where(np.asarray(flips, dtype=bool), -1.0, 1.0)[self.ring_of()]
         return normal * sign[:, None]
 
-    def resampled(self, counts: np.ndarray) -> "Rings":
+    def resampled(self, counts: np.ndarray, edges: np.ndarray | None = None) -> "Rings":
         """Every ring resampled to ``counts[r]`` points evenly spaced by arc length (as
-        ``resample(ring, True, count)`` does ring by ring), with one interpolation for all."""
+        ``resample(ring, True, count)`` does ring by ring), with one interpolation for all;
+        ``edges``: ``edge_lengths()`` when already known."""
         counts = np.asarray(counts, dtype=np.int64)
         if not len(self.points):
             return Rings(np.zeros((0, 2)), np.zeros(0, np.int64), np.zeros(0, np.int64))
-        edges = self.edge_lengths()
+        edges = self.edge_lengths() if edges is None else edges
         ring_of = self.ring_of()
         cumulative = np.cumsum(edges) - edges  # arc length at each point, from its ring's start
         cumulative -= (cumulative[self.starts] if len(self.points) else cumulative[:0])[ring_of]
