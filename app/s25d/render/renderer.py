@@ -371,7 +371,7 @@ class Renderer:
         self.fill.draw_fringe(part.fringe, strip=True)
         begin_cover(part.fill_rule)
         self._use_with_values(self.shaded.shape_program(spec), spec, material.id, values, current_values)
-        self.shaded.bind_inputs()
+        self.shaded.bind_grid()  # the samples are still bound from the fringe
         if spec.geometry_glsl:
             self.shaded.capture.begin(frame.shaded.triangles[part.shaded_index])
         calls = 2 + self.shaded.draw(ranges)

@@ -155,7 +155,12 @@ class ShadedPass:
         return self.programs.get(("geometry", spec.program_key()), build)
 
     def bind_inputs(self) -> None:
+        """The samples texture buffer on its unit, and the grid's patches."""
         self.samples.bind(SAMPLES_UNIT)
+        self.bind_grid()
+
+    def bind_grid(self) -> None:
+        """The grid's patch vertex array, one vertex per patch."""
         self.vao.bind()
         GL.glPatchParameteri(GL.GL_PATCH_VERTICES, 1)
 

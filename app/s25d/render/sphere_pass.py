@@ -17,6 +17,7 @@ from OpenGL import GL
 
 from s25d.effects.spec import EffectSpec, params_key
 from s25d.render.gl.objects import Framebuffer, Program, Texture, VertexArray
+from s25d.render.gl.state import get_integer
 from s25d.render.host_block import LightState
 
 SPHERE_SIZE = 256
@@ -53,7 +54,7 @@ class ProxySpheres:
         ``prepare()`` sets the program's parameter uniforms and textures before drawing.
         Returns the texture and whether it was rendered now.
         """
-        previous = int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING))
+        previous = get_integer(GL.GL_DRAW_FRAMEBUFFER_BINDING)
         sphere = self._spheres.get(material_id)
         if sphere is None:
             sphere = self._create()
@@ -62,8 +63,7 @@ class ProxySpheres:
                 _, old = self._spheres.popitem(last=False)
                 old.framebuffer.release()
         self._spheres.move_to_end(material_id)
-        if sphere.state == state:
-            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, previous)
+        if sphere.state == state:  # (a new sphere has no state: nothing was bound here)
             return sphere.texture, False
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, sphere.framebuffer.id)
         GL.glViewport(0, 0, SPHERE_SIZE, SPHERE_SIZE)

@@ -16,6 +16,7 @@ from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
 from s25d.render.gl.objects import Framebuffer, Program, Renderbuffer, Texture, VertexArray
+from s25d.render.gl.state import get_integer
 from s25d.render.programs import build_program
 
 SCENE_UNIT = 0
@@ -112,7 +113,7 @@ class Downsampler:
 def is_multisampled(framebuffer: int) -> bool:
     """Whether ``framebuffer`` (0 or an FBO id) has sample buffers, which a blit may not write."""
     GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
-    return int(GL.glGetIntegerv(GL.GL_SAMPLE_BUFFERS)) != 0
+    return get_integer(GL.GL_SAMPLE_BUFFERS) != 0
 
 
 def blit_into(source: RenderTarget | MultisampleTarget, framebuffer: int) -> None:
