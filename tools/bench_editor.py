@@ -1,12 +1,20 @@
 """Frame rate of the real editor window while orbiting the bunny with Phong on every part.
 
-Issue 7's "feel" figure, measured through the whole editor path (QOpenGLWidget, its multisampled
-framebuffer, the QPainter overlays and Qt's composition), not only the renderer:
+Issue 7's "feel" figure, measured through the whole editor path (the viewport's QOpenGLWindow
+in its window container, the renderer, the QPainter overlays, the buffer swap and Qt's events),
+not only the renderer:
 
     xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python tools/bench_editor.py [--frames 120]
 
-Every frame sets a new orientation (so the model is re-interpolated), repaints synchronously and
-lets Qt compose the window; the median wall time per frame is reported.
+Every frame sets a new orientation (so the model is re-interpolated), repaints synchronously
+(paintGL, then the swap that puts the picture in the X window), waits for GL to finish and lets
+Qt process its events; the median wall time per frame is reported. The swap interval is 0 so
+that a vsync wait cannot cap the rate. ``--samples`` overrides the surface's sample count
+(the editor's rule: 4 on a GPU, single-sampled on a software renderer).
+
+A second figure is the rate the editor itself keeps while orbiting: for ``--orbit-seconds`` the
+event loop runs freely while a zero-interval timer turns the model (``Viewport.orbit``, what a
+middle-button drag calls) at every pass, so frames come from Qt's own update requests.
 """
 from __future__ import annotations
 
@@ -26,6 +34,8 @@ def main() -> int:
     parser.add_argument("--frames", type=int, default=120)
     parser.add_argument("--effect", default="s25d.phong")
     parser.add_argument("--size", default="1024x768")
+    parser.add_argument("--samples", type=int, choices=(0, 4), help="surface samples instead of the editor's rule")
+    parser.add_argument("--orbit-seconds", type=float, default=3.0)
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
 
@@ -33,11 +43,19 @@ def main() -> int:
 
     configure_qt_gl()
     from OpenGL import GL
-    from PyQt6.QtCore import QSettings
+    from PyQt6.QtCore import QSettings, QTimer
+    from PyQt6.QtGui import QSurfaceFormat
     from PyQt6.QtWidgets import QApplication
 
     from s25d.model.document import Material
+    from s25d.ui import viewport as viewport_module
     from s25d.ui.main_window import MainWindow
+
+    fmt = QSurfaceFormat.defaultFormat()
+    fmt.setSwapInterval(0)
+    QSurfaceFormat.setDefaultFormat(fmt)
+    if args.samples is not None:
+        viewport_module.surface_samples = lambda _renderer: args.samples
 
     app = QApplication.instance() or QApplication(sys.argv[:1])
     scratch = Path(tempfile.mkdtemp())
@@ -55,10 +73,12 @@ def main() -> int:
     for _ in range(20):
         app.processEvents()
     viewport = window.viewport
-    print(f"viewport {viewport.width()}x{viewport.height()}, GL_SAMPLES of the window framebuffer: ", end="")
     viewport.makeCurrent()
-    print(int(GL.glGetIntegerv(GL.GL_SAMPLES)), flush=True)
+    samples = int(GL.glGetIntegerv(GL.GL_SAMPLES))
     viewport.doneCurrent()
+    print(f"viewport {viewport.width()}x{viewport.height()} ({type(viewport).__bases__[0].__name__}), "
+          f"GL_SAMPLES of the window surface: {samples}, swap interval {viewport.format().swapInterval()}, "
+          f"{viewport.gl_renderer_string}", flush=True)
     times, paints, splits = [], [], []
     for frame in range(args.frames + 10):
         yaw = -180.0 + 360.0 * frame / (args.frames + 10)
@@ -79,7 +99,17 @@ def main() -> int:
     print(f"{args.effect} on every part: median frame {median:.1f} ms ({1000 / median:.1f} fps), "
           f"paintGL {statistics.median(paints):.1f} ms, over {len(times)} frames")
     parts = [statistics.median(column) for column in zip(*splits)]
-    print(f"split: repaint {parts[0]:.1f} ms, glFinish {parts[1]:.1f} ms, Qt events/compose {parts[2]:.1f} ms")
+    print(f"split: repaint + swap {parts[0]:.1f} ms, glFinish {parts[1]:.1f} ms, Qt events {parts[2]:.1f} ms")
+    turning = QTimer()
+    turning.setInterval(0)
+    turning.timeout.connect(lambda: viewport.orbit(2.0, 0.3))
+    frames, start = viewport.frames_drawn, time.perf_counter()
+    turning.start()
+    while time.perf_counter() - start < args.orbit_seconds:
+        app.processEvents()
+    turning.stop()
+    rate = (viewport.frames_drawn - frames) / (time.perf_counter() - start)
+    print(f"orbiting through Qt's update requests: {rate:.1f} fps over {args.orbit_seconds:g} s")
     window.editor.stack.setClean()
     window.close()
     return 0

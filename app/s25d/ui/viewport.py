@@ -114,6 +114,7 @@ class Viewport(QOpenGLWindow):
 
     def __init__(self, editor: Editor, effects=None, parent: QWidget | None = None) -> None:  # noqa: ANN001 - an EffectRegistry
         super().__init__(QOpenGLWindow.UpdateBehavior.NoPartialUpdate)
+        self._drawn_ahead = False  # see event()
         self.setFormat(viewport_format())
         self.widget = QWidget.createWindowContainer(self, parent)
         self.widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
@@ -207,10 +208,16 @@ class Viewport(QOpenGLWindow):
         self.frames_drawn += 1
         self.last_frame_ms = (time.perf_counter() - start) * 1e3
 
+    def update(self) -> None:
+        """Schedule a redraw (Qt coalesces calls until the window's next update request)."""
+        self._drawn_ahead = False
+        super().update()
+
     def repaint(self) -> None:
         """Draw and swap now (QWidget.repaint's counterpart; update() schedules it)."""
-        self.update()
+        super().update()
         QCoreApplication.sendEvent(self, QEvent(QEvent.Type.UpdateRequest))
+        self._drawn_ahead = True  # the update request already pending would draw the same again
 
     def grabFramebuffer(self) -> QImage:
         """The picture as it is now, drawn afresh (the back buffer is undefined after a swap)."""
@@ -322,7 +329,14 @@ class Viewport(QOpenGLWindow):
 
     # events ------------------------------------------------------------------------
     def event(self, event: QEvent) -> bool:
-        """Drags over the viewport are the main window's (it opens dropped files)."""
+        """Drags over the viewport are the main window's (it opens dropped files).
+
+        Qt's QOpenGLWindow draws on every update request, dirty or not: one still pending
+        after a repaint() with no update() since is dropped.
+        """
+        if event.type() == QEvent.Type.UpdateRequest and self._drawn_ahead:
+            self._drawn_ahead = False
+            return True
         if event.type() in DRAG_EVENTS:
             target = self.widget.window()
             if target is not self.widget and target.acceptDrops():
