@@ -74,12 +74,16 @@ def views_signature(doc: Document) -> tuple[Any, ...]:
 
 
 def part_signature(part: Part) -> tuple[Any, ...]:
-    """What the preprocessing of a part reads, with geometry arrays by identity."""
-    return (id(part), part.id, part.hidden, part.material, tuple(
-        (vid, id(pv), pv.visible, pv.fill, pv.material, pv.depth, pv.anchor,
-         tuple(id(path.points) for path in pv.paths), tuple(id(path) for path in pv.paths),
-         tuple((id(c), id(c.path.points), c.kind, c.flip) for c in pv.constraints))
-        for vid, pv in part.views.items()))
+    """What the preprocessing of a part reads, with geometry arrays by identity, as one flat
+    tuple (counts keep it unambiguous): built every frame, so flat is twice as fast as nested."""
+    items: list[Any] = [id(part), part.id, part.hidden, part.material, len(part.views)]
+    for vid, pv in part.views.items():
+        items += (vid, id(pv), pv.visible, pv.fill, pv.material, pv.depth, pv.anchor, len(pv.paths), len(pv.constraints))
+        for path in pv.paths:
+            items += (id(path), id(path.points))
+        for c in pv.constraints:
+            items += (id(c), id(c.path.points), c.kind, c.flip)
+    return tuple(items)
 
 
 def document_signature(doc: Document) -> tuple[Any, ...]:

@@ -322,10 +322,12 @@ class Renderer:
 
     def _draw_parts(self, doc: Document, frame: FrameGeometry, shadings: list[Shading], spheres: dict, mode: Mode) -> int:
         calls = 0
-        current_values: dict[int, str] = {}
+        current_values: dict[int, str] = {}  # program id -> the material whose values it holds
+        bound: dict[int, int] = {}  # texture unit -> texture id bound there this frame
+        GL.glPatchParameteri(GL.GL_PATCH_VERTICES, 1)  # every grid draw; given back by SavedState
         for part in frame.parts:
             if part.fill != "none":
-                calls += self._draw_fill(doc, frame, part, shadings, spheres, mode, current_values)
+                calls += self._draw_fill(doc, frame, part, shadings, spheres, mode, current_values, bound)
             if part.stroke_cover_first >= 0:  # a normal map draws strokes flat, n = (0, 0, 1)
                 self.fill.stencil_union(part.stroke_fan)
                 self.fill.fringe_solid(part.stroke_fringe, "nonzero", part.stroke_color)
@@ -343,8 +345,10 @@ class Renderer:
         spheres: Spheres,
         mode: Mode,
         current_values: dict[int, str],
+        bound: dict[int, int],
     ) -> int:
-        """Stencil a part's contour and cover it, solid or shaded (grid, sphere, fur)."""
+        """Stencil a part's contour and cover it, solid or shaded (grid, sphere, fur); ``bound``
+        (unit -> texture) skips binding again what an earlier part of the frame bound."""
         self.fill.stencil(part.fan, part.fill_rule)
         if part.fill == "solid":
             self.fill.fringe_solid(part.fringe, part.fill_rule, part.color, strip=True)
@@ -362,10 +366,14 @@ class Renderer:
         shading = shadings[part.view_index]
         spec, material = shading.effect, shading.material
         texture, values = spheres[material.id]
-        texture.bind(SPHERE_UNIT)
+        if bound.get(SPHERE_UNIT) != texture.id:
+            texture.bind(SPHERE_UNIT)
+            bound[SPHERE_UNIT] = texture.id
         if spec.surface_glsl or spec.geometry_glsl:
-            self.images.bind(spec, values, doc.assets)
-        self.shaded.samples.bind(SAMPLES_UNIT)
+            self.images.bind(spec, values, doc.assets)  # units from FIRST_EFFECT_TEXTURE_UNIT on
+        if bound.get(SAMPLES_UNIT) != self.shaded.samples.texture.id:
+            self.shaded.samples.bind(SAMPLES_UNIT)
+            bound[SAMPLES_UNIT] = self.shaded.samples.texture.id
         begin_fringe(part.fill_rule)
         self._use_with_values(self.shaded.shape_program(spec, fringe=True), spec, material.id, values, current_values)
         self.fill.draw_fringe(part.fringe, strip=True)

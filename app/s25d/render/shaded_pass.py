@@ -155,14 +155,14 @@ class ShadedPass:
         return self.programs.get(("geometry", spec.program_key()), build)
 
     def bind_inputs(self) -> None:
-        """The samples texture buffer on its unit, and the grid's patches."""
+        """The samples texture buffer on its unit, and the grid's patches (one vertex each)."""
         self.samples.bind(SAMPLES_UNIT)
         self.bind_grid()
+        GL.glPatchParameteri(GL.GL_PATCH_VERTICES, 1)
 
     def bind_grid(self) -> None:
-        """The grid's patch vertex array, one vertex per patch."""
+        """The grid's patch vertex array (GL_PATCH_VERTICES must be 1: Renderer sets it per frame)."""
         self.vao.bind()
-        GL.glPatchParameteri(GL.GL_PATCH_VERTICES, 1)
 
     def draw(self, ranges: list[tuple[int, int]]) -> int:
         """Draw a part's patch ranges with the current program; returns the number of draws."""
