@@ -27,7 +27,7 @@ import time
 import numpy as np
 from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
-from PyQt6.QtCore import QCoreApplication, QEvent, QPointF, Qt, QTimer, pyqtSignal
+from PyQt6.QtCore import QCoreApplication, QEvent, QPointF, QRect, QSize, Qt, QTimer, pyqtSignal
 from PyQt6.QtGui import (
     QColor,
     QImage,
@@ -64,6 +64,7 @@ ANIMATION_INTERVAL_MS = 33
 BACKGROUND = (0.93, 0.93, 0.95, 1.0)
 SELECTION_COLOR = QColor(30, 120, 230)
 SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast")
+OVERLAY_TILE_PX = 32
 DRAG_EVENTS = (QEvent.Type.DragEnter, QEvent.Type.DragMove, QEvent.Type.DragLeave, QEvent.Type.Drop)
 
 
@@ -95,6 +96,36 @@ def viewport_format() -> QSurfaceFormat:
     return fmt
 
 
+def painted_rects(image: QImage, tile: int = OVERLAY_TILE_PX) -> list[QRect]:
+    """Rectangles (in tiles of ``tile`` pixels) covering every pixel of ``image`` that is not
+    fully transparent (premultiplied ARGB32): runs of painted tiles along each row of tiles,
+    merged down the rows while a run keeps its columns."""
+    width, height = image.width(), image.height()
+    bits = image.constBits()
+    bits.setsize(image.sizeInBytes())
+    pixels = np.frombuffer(bits, np.uint32).reshape(height, image.bytesPerLine() // 4)[:, :width]
+    whole = height // tile * tile  # reshape + max over whole tiles: 0.1 ms for 1024x768, reduceat 0.9 ms
+    rows = [pixels[:whole].reshape(-1, tile, width).max(axis=1)] + ([pixels[whole:].max(axis=0, keepdims=True)] if whole < height else [])
+    by_row = np.vstack(rows)
+    columns = -(-width // tile)
+    padded = np.zeros((by_row.shape[0], columns * tile), np.uint32)
+    padded[:, :width] = by_row
+    tiles = padded.reshape(by_row.shape[0], columns, tile).max(axis=2) != 0
+    rects: list[QRect] = []
+    open_runs: dict[tuple[int, int], int] = {}  # (first column, end column) -> first row
+    for row in range(tiles.shape[0] + 1):
+        line = tiles[row] if row < tiles.shape[0] else np.zeros(tiles.shape[1], bool)
+        edges = np.flatnonzero(np.diff(np.concatenate(([False], line, [False])).astype(np.int8)))
+        runs = set(zip(edges[::2].tolist(), edges[1::2].tolist()))
+        for run in [run for run in open_runs if run not in runs]:
+            first = open_runs.pop(run)
+            x, y = run[0] * tile, first * tile
+            rects.append(QRect(x, y, min(run[1] * tile, width) - x, min(row * tile, height) - y))
+        for run in runs:
+            open_runs.setdefault(run, row)
+    return rects
+
+
 def over(color: tuple, backdrop: tuple) -> tuple[float, float, float, float]:
     """``color`` (straight alpha) composited over an opaque ``backdrop``."""
     alpha = float(color[3])
@@ -115,6 +146,8 @@ class Viewport(QOpenGLWindow):
     def __init__(self, editor: Editor, effects=None, parent: QWidget | None = None) -> None:  # noqa: ANN001 - an EffectRegistry
         super().__init__(QOpenGLWindow.UpdateBehavior.NoPartialUpdate)
         self._drawn_ahead = False  # see event()
+        self._overlay: QImage | None = None  # see _paint_overlays_antialiased()
+        self._overlay_rects: list[QRect] = []
         self.setFormat(viewport_format())
         self.widget = QWidget.createWindowContainer(self, parent)
         self.widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
@@ -176,6 +209,7 @@ class Viewport(QOpenGLWindow):
 
     def fit_to_model(self) -> None:
         """Frame the whole model (F)."""
+        self.camera.width, self.camera.height = self.width(), self.height()  # resizeGL comes at the first paint
         outlines = self.outlines()
         if outlines:
             shown = np.vstack([np.vstack(outline.polylines) for outline in outlines]) @ self.camera.roll().T
@@ -244,9 +278,43 @@ class Viewport(QOpenGLWindow):
         if len(self.renderer.effect_errors) != errors_before:
             QTimer.singleShot(0, self.effectErrorsChanged.emit)
         self._update_animation(view)
-        painter = QPainter(self)
+        self._paint_overlays_antialiased()
+
+    def _paint_overlays_antialiased(self) -> None:
+        """The overlays over the picture, antialiased on any surface.
+
+        Qt's GL paint engine antialiases only through the surface's samples; on a
+        single-sampled surface the overlays are painted by the raster engine into an
+        image first, and only its painted tiles are drawn over the picture (uploading
+        and blending the whole window-sized image took 4 ms a frame on llvmpipe).
+        """
+        if self.format().samples() > 1:
+            painter = QPainter(self)
+            painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+            self._paint_overlays(painter)
+            painter.end()
+            return
+        ratio = self.devicePixelRatio()
+        size = QSize(round(self.width() * ratio), round(self.height() * ratio))
+        if self._overlay is None or self._overlay.size() != size:
+            self._overlay = QImage(size, QImage.Format.Format_ARGB32_Premultiplied)
+            self._overlay.fill(Qt.GlobalColor.transparent)
+            self._overlay_rects = []
+        painter = QPainter(self._overlay)
+        painter.setCompositionMode(QPainter.CompositionMode.CompositionMode_Clear)
+        for rect in self._overlay_rects:  # what the last frame painted
+            painter.fillRect(rect, Qt.GlobalColor.transparent)
+        painter.setCompositionMode(QPainter.CompositionMode.CompositionMode_SourceOver)
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        painter.scale(ratio, ratio)
         self._paint_overlays(painter)
+        painter.end()
+        self._overlay_rects = painted_rects(self._overlay)
+        painter = QPainter(self)
+        for rect in self._overlay_rects:
+            piece = self._overlay.copy(rect)
+            piece.setDevicePixelRatio(ratio)
+            painter.drawImage(QPointF(rect.x() / ratio, rect.y() / ratio), piece)
         painter.end()
 
     def clock(self) -> float:
