@@ -168,3 +168,36 @@ def test_hovering_a_face_keeps_its_label_readable(qtbot, window):
     assert min(c.lightness() for c in dark) < 90  # the label's ink shows through the hover tint
     tint = image.pixelColor(centre.x(), centre.y() + 7)
     assert tint.blue() > tint.red() + 20  # the hovered cell is tinted
+
+
+def test_the_overlays_are_antialiased_on_any_surface(qtbot, window):
+    """Qt's GL paint engine antialiases only with samples: the view cube's arrows keep soft edges."""
+    viewport = window.viewport
+    rect = viewport.cube.rect(viewport.width())
+    image = viewport.grabFramebuffer()
+    top = round(rect.top())
+    shades = {image.pixelColor(x, y).rgb() for x in range(round(rect.center().x()) - 12, round(rect.center().x()) + 13)
+              for y in range(top, top + 16)}
+    assert len(shades) >= 4  # backdrop, arrow and the blends between them
+
+
+def test_painted_rects_cover_every_painted_pixel_once():
+    from PyQt6.QtGui import QColor, QImage, QPainter
+
+    from s25d.ui.viewport import painted_rects
+
+    image = QImage(203, 150, QImage.Format.Format_ARGB32_Premultiplied)
+    image.fill(Qt.GlobalColor.transparent)
+    assert painted_rects(image) == []
+    painter = QPainter(image)
+    painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+    painter.setPen(QColor(30, 120, 230))
+    painter.drawEllipse(20, 30, 90, 80)
+    painter.drawLine(150, 0, 202, 149)  # into the partial tiles at the right and bottom edges
+    painter.end()
+    covered = np.zeros((150, 203), int)
+    for rect in painted_rects(image, tile=32):
+        covered[rect.top():rect.bottom() + 1, rect.left():rect.right() + 1] += 1
+    painted = np.array([[image.pixelColor(x, y).alpha() > 0 for x in range(203)] for y in range(150)])
+    assert covered.max() == 1 and not (painted & (covered == 0)).any()
+    assert covered.sum() < 0.6 * covered.size  # the ellipse's empty middle is left out
