@@ -28,6 +28,8 @@ STENCIL_INSET_PX = 0.5  # target pixels: the fringe covers the contour's half pi
 FLAT_NORMAL = np.array([0.5, 0.5, 1.0, 1.0])  # n = (0, 0, 1) encoded as n * 0.5 + 0.5, opaque
 
 FillKind = Literal["solid", "shaded", "none"]
+NO_COLOR = np.zeros(4)
+NO_STROKE = (np.zeros((0, 2)), np.zeros((0, FRINGE_FLOATS)))
 
 
 @dataclass
@@ -46,8 +48,8 @@ class PartDraw:
     stroke_cover_first: int = -1
     fringe: tuple[int, int] = (0, 0)
     stroke_fringe: tuple[int, int] = (0, 0)
-    color: np.ndarray = field(default_factory=lambda: np.zeros(4))
-    stroke_color: np.ndarray = field(default_factory=lambda: np.zeros(4))
+    color: np.ndarray = field(default_factory=lambda: NO_COLOR)  # replaced, never written in place
+    stroke_color: np.ndarray = field(default_factory=lambda: NO_COLOR)
 
 
 @dataclass
@@ -150,7 +152,7 @@ def stroke_geometry(shape: ShapeAt, camera: Camera, supersampling: int) -> tuple
         if len(path) >= 1 and (shape.kind == "stroke" or stroke is not None or not closed)
     ]
     if not chosen:
-        return np.zeros((0, 2)), np.zeros((0, FRINGE_FLOATS))
+        return NO_STROKE
     stroke = stroke or Stroke()
     width = stroke.width * camera.scale
     tris, fringes = [], []

@@ -220,6 +220,7 @@ class Renderer:
             raise ValueError(f"view ({view.pitch}, {view.yaw}) at time {time}: orientation and time must be finite")
         timing = FrameTiming()
         start = _time.perf_counter()
+        self.shaded.begin_frame()
         k = self._factor = self.factor_for(camera)
         scene = self.scene_camera(camera)
         grid = self.grid.scaled(k)

@@ -7,6 +7,8 @@ its proxy sphere bound, and one draw per patch range.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from s25d.render.gl import platform as _platform  # noqa: F401
@@ -86,7 +88,20 @@ class ShadedPass:
         self.vao.attribute(self.patch_buffer, 0, 4, stride, 0)
         self.vao.attribute(self.patch_buffer, 1, 1, stride, 16, integer=True)
         self.capture = GridCapture()
+        self._frame_programs: dict[tuple[int, str], Program] = {}
         GL.glBindVertexArray(0)
+
+    def begin_frame(self) -> None:
+        """Forget the programs looked up last frame: within a frame an effect's program is
+        found by the spec's identity (its program key, a hash check, is asked once a frame)."""
+        self._frame_programs.clear()
+
+    def _memo(self, spec: EffectSpec, kind: str, lookup: Callable[[], Program]) -> Program:
+        key = (id(spec), kind)
+        program = self._frame_programs.get(key)
+        if program is None:
+            program = self._frame_programs[key] = lookup()
+        return program
 
     def upload(self, shaded: ShadedParts) -> None:
         """One update of the samples TBO and one of the patch buffer for the whole frame."""
@@ -110,7 +125,9 @@ class ShadedPass:
         """The shape pass program of an effect (its surface snippet spliced in, if any);
         ``fringe``: the same fragment code on the anti-aliasing fringe's vertices. The grid
         program of an effect with a geometry snippet also captures its triangles for the fur pass."""
+        return self._memo(spec, "shape-fringe" if fringe else "shape", lambda: self._shape_program(spec, fringe))
 
+    def _shape_program(self, spec: EffectSpec, fringe: bool) -> Program:
         def build() -> Program:
             defines = {"S25D_HAS_SURFACE": "1"} if spec.surface_glsl else {}
             if "contour_px" in spec.surface_glsl:
@@ -129,7 +146,9 @@ class ShadedPass:
 
     def sphere_program(self, spec: EffectSpec) -> Program:
         """The proxy-sphere program of an effect."""
+        return self._memo(spec, "sphere", lambda: self._sphere_program(spec))
 
+    def _sphere_program(self, spec: EffectSpec) -> Program:
         def build() -> Program:
             program = build_program(
                 f"{spec.id}: sphere", {"vert": "core/sphere.vert", "frag": "core/sphere.frag"}, spec,
@@ -142,7 +161,9 @@ class ShadedPass:
 
     def fur_program(self, spec: EffectSpec) -> Program:
         """The geometry pass program of an effect with a geometry snippet (fur)."""
+        return self._memo(spec, "geometry", lambda: self._fur_program(spec))
 
+    def _fur_program(self, spec: EffectSpec) -> Program:
         def build() -> Program:
             program = build_program(
                 f"{spec.id}: geometry",
