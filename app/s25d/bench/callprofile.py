@@ -4,10 +4,12 @@ llvmpipe runs the vertex, tessellation and geometry stages inside the draw call,
 calling thread, so the wall time of ``Renderer.render`` mixes three things: our Python
 (interpolation aside, the contour stage and the code that issues GL calls), uploads, and
 the driver's geometry work. To split them without help from the renderer, a few extra
-frames are run with every ``OpenGL.GL`` function wrapped by a timer: the time inside draw
-calls is driver work, the time inside upload calls is the upload, and what remains of the
-frame is Python. The wrapper's own cost is measured and taken off, so the split is of an
-ordinary frame.
+frames are run with every draw and upload function of ``OpenGL.GL`` wrapped by a timer: the
+time inside draw calls is driver work, the time inside upload calls is the upload, and what
+remains of the frame is Python, state calls (glUseProgram, glStencilFunc, ...) included at
+their own cost: they are only counted, by a wrapper some ten times lighter than the timer,
+so that timing hundreds of them does not distort the frame. Both wrappers' own costs are
+measured and taken off, so the split is of an ordinary frame.
 """
 from __future__ import annotations
 
@@ -66,6 +68,17 @@ def _timed(name: str, function: Callable, tally: CallTally) -> Callable:
     return wrapper
 
 
+def _counted(name: str, function: Callable, tally: CallTally) -> Callable:
+    kind = call_kind(name)
+    calls = tally.calls
+
+    def wrapper(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202 - transparent wrapper
+        calls[kind] += 1
+        return function(*args, **kwargs)
+
+    return wrapper
+
+
 @contextmanager
 def gl_calls_timed() -> Iterator[CallTally]:
     """Wrap every ``OpenGL.GL.gl*`` function with a timer for the duration of the block.
@@ -78,7 +91,8 @@ def gl_calls_timed() -> Iterator[CallTally]:
         name: value for name, value in vars(GLmodule).items() if name.startswith("gl") and callable(value)
     }
     for name, function in originals.items():
-        setattr(GLmodule, name, _timed(name, function, tally))
+        wrap = _counted if call_kind(name) == "state" else _timed
+        setattr(GLmodule, name, wrap(name, function, tally))
     try:
         yield tally
     finally:
@@ -86,12 +100,13 @@ def gl_calls_timed() -> Iterator[CallTally]:
             setattr(GLmodule, name, function)
 
 
-def wrapper_overhead_s(rounds: int = 20000) -> float:
-    """Seconds the timing wrapper itself adds to one call (measured around a no-op)."""
+def wrapper_overhead_s(rounds: int = 20000, counted: bool = False) -> float:
+    """Seconds the timing wrapper (``counted``: the counting one) itself adds to one call
+    (measured around a no-op)."""
     def noop() -> None:
         return None
 
-    wrapped = _timed("glNoop", noop, CallTally())
+    wrapped = (_counted if counted else _timed)("glDrawNoop", noop, CallTally())
     best = float("inf")
     for _ in range(5):
         start = time.perf_counter()

@@ -126,7 +126,7 @@ class CpuSplit:
     draw_calls: list[int] = field(default_factory=list)
 
     def add(self, interpolate_s: float, render_s: float, tally: CallTally, overhead_s: float,
-            stages: dict[str, float] | None, frame_thread_s: float) -> None:
+            stages: dict[str, float] | None, frame_thread_s: float, counted_overhead_s: float = 0.0) -> None:
         """One profiled frame: ``render_s`` is the wall time of Renderer.render under the wrappers.
 
         The renderer's own stage timers give the contour stage and the upload; without them
@@ -136,7 +136,8 @@ class CpuSplit:
         the CPU part measured in CPU time, which a loaded machine barely inflates.
         """
         calls = tally.total_calls()
-        render_s = max(render_s - calls * overhead_s, 0.0)
+        wrappers_s = (calls - tally.calls["state"]) * overhead_s + tally.calls["state"] * counted_overhead_s
+        render_s = max(render_s - wrappers_s, 0.0)
         gl_upload_s = max(tally.seconds["upload"] - tally.calls["upload"] * overhead_s, 0.0)
         driver_s = max(tally.seconds["draw"] - tally.calls["draw"] * overhead_s, 0.0)
         stage_s = dict(stages or {})
@@ -151,7 +152,7 @@ class CpuSplit:
             self.renderer_stages.setdefault(name, []).append(seconds * 1e3)
         draw_thread_s = max(tally.thread_seconds["draw"] - tally.calls["draw"] * overhead_s, 0.0)
         self.in_draw_calls_thread.append(draw_thread_s * 1e3)
-        self.cpu_part_thread.append(max(frame_thread_s - calls * overhead_s - draw_thread_s, 0.0) * 1e3)
+        self.cpu_part_thread.append(max(frame_thread_s - wrappers_s - draw_thread_s, 0.0) * 1e3)
         self.gl_calls.append(calls)
         self.draw_calls.append(tally.calls["draw"])
 
@@ -180,14 +181,16 @@ ProfiledFrame = Callable[[int], tuple[float, float, dict[str, float] | None]]
 """One profiled frame: index -> (interpolate s, render s, the renderer's stage seconds)."""
 
 
-def profile_frames(frame: ProfiledFrame, start: int, count: int, overhead_s: float) -> CpuSplit:
-    """Run ``count`` frames with every GL call timed."""
+def profile_frames(frame: ProfiledFrame, start: int, count: int, overhead_s: float,
+                   counted_overhead_s: float = 0.0) -> CpuSplit:
+    """Run ``count`` frames with every draw and upload call timed, the state calls counted
+    (``overhead_s`` and ``counted_overhead_s``: what each wrapper adds to a call)."""
     split = CpuSplit()
     for index in range(start, start + count):
         with gl_calls_timed() as tally:
             thread_start = time.thread_time()
             interpolate_s, render_s, stages = frame(index)
             frame_thread_s = time.thread_time() - thread_start
-        split.add(interpolate_s, render_s, tally, overhead_s, stages, frame_thread_s)
+        split.add(interpolate_s, render_s, tally, overhead_s, stages, frame_thread_s, counted_overhead_s)
         GL.glFinish()
     return split

@@ -53,7 +53,7 @@ class BenchOptions:
         return self.warmup if self.warmup is not None else max(2, min(10, self.frames // 5))
 
     def profile_frames(self) -> int:
-        return self.profile if self.profile is not None else max(1, min(8, self.frames // 5))
+        return self.profile if self.profile is not None else max(1, min(20, self.frames // 3))
 
 
 def default_model() -> str:
@@ -84,6 +84,7 @@ class BenchSession:
         self.target = OffscreenTarget(options.width, options.height)
         self.gpu_timer = None if self.machine.software_renderer else GpuTimer()
         self.wrapper_overhead_s = wrapper_overhead_s()
+        self.counter_overhead_s = wrapper_overhead_s(counted=True)
         self._scenario_index = 0
 
     def release(self) -> None:
@@ -149,7 +150,8 @@ class BenchSession:
         for attempt in range(1, repeat):
             attempts.append(run_frames(timed_frame, 0, frames, start=warmup + attempt * frames))
         best = min(attempts, key=lambda times: median(times.total))
-        split = profile_frames(profiled_frame, warmup + repeat * frames, profiled, self.wrapper_overhead_s)
+        split = profile_frames(profiled_frame, warmup + repeat * frames, profiled, self.wrapper_overhead_s,
+                               self.counter_overhead_s)
         return {
             **best.summary(),
             "attempts_frame_ms": [round(median(times.total), 3) for times in attempts],
