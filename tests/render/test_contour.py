@@ -34,6 +34,30 @@ def test_hole_normals_point_into_the_hole(fill_rule, hole_clockwise):
     assert hole.sum() >= contour.MIN_SEGMENTS
 
 
+def test_all_constraints_at_once_match_the_stroke_by_stroke_reference():
+    """The batched constraint sampling (one interpolation for every stroke of the frame) gives
+    the same points and normals as constraint_points stroke by stroke, single-point strokes,
+    shapes without strokes and random zig-zags included."""
+    from s25d.model.view import ShapeAt
+
+    rng = np.random.default_rng(7)
+    camera = Camera((0.3, -0.2), 250.0, 800, 600)
+    for _ in range(30):
+        shapes = []
+        for k in range(int(rng.integers(1, 5))):
+            strokes = [ConstraintAt(np.cumsum(rng.normal(size=(int(rng.integers(1, 40)), 2)) * 0.05, axis=0),
+                                    str(rng.choice(["crease", "ridge"])), bool(rng.integers(0, 2)))
+                       for _ in range(int(rng.integers(0, 4)))]
+            shapes.append(ShapeAt(part_id=f"p{k}", paths=[], closed=[], kind="fill", fill_rule="nonzero",
+                                  fill=(1, 1, 1, 1), stroke=None, material=None, depth=0.0, opacity=1.0,
+                                  constraints=strokes))
+        for one, got in zip(shapes, contour.constraint_points_many(shapes, camera, 3.0)):
+            pieces = [contour.constraint_points(c, camera, 3.0) for c in one.constraints]
+            want = np.vstack(pieces) if pieces else np.zeros((0, 4))
+            assert got.shape == want.shape
+            np.testing.assert_allclose(got, want, atol=1e-9)
+
+
 def test_constraint_normals_right_for_a_crease_left_for_a_ridge_flip_swaps():
     up = np.array([[0.0, -50.0], [0.0, 50.0]])
     for kind, flip, sign in (("crease", False, 1), ("ridge", False, -1), ("crease", True, -1), ("ridge", True, 1)):

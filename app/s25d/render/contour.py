@@ -183,15 +183,44 @@ def contour_samples_many(
 
 def constraint_points_many(shapes: list[ShapeAt], camera: Camera, step_px: float = CONSTRAINT_STEP_PX) -> list[np.ndarray]:
     """Every shape's constraint points (C, 4), as ``constraint_points`` gives them stroke by
-    stroke (``np.zeros((0, 4))`` for a shape without any)."""
+    stroke (``np.zeros((0, 4))`` for a shape without any), for all strokes at once: the strokes
+    are laid end to end on one arc-length axis (apart by a gap) and resampled by one
+    interpolation, their tangents taken as np.gradient does (central inside, one-sided at the ends)."""
     empty = np.zeros((0, 4))
-    if not any(shape.constraints for shape in shapes):
+    items = [(k, c) for k, shape in enumerate(shapes) for c in shape.constraints if len(c.polyline) >= 2]
+    if not items:
         return [empty] * len(shapes)
-    out = []
-    for shape in shapes:
-        points = [constraint_points(c, camera, step_px) for c in shape.constraints]
-        out.append(np.vstack(points) if points else empty)
-    return out
+    lines = Rings.of([c.polyline for _, c in items])  # open polylines, end to end
+    px = camera.to_pixels(lines.points)
+    line_of = lines.ring_of()
+    step = np.zeros(len(px))
+    step[1:] = np.hypot(px[1:, 0] - px[:-1, 0], px[1:, 1] - px[:-1, 1])
+    step[lines.starts] = 0.0
+    along = np.cumsum(step)
+    along -= along[lines.starts][line_of]  # arc length from each stroke's start
+    totals = along[lines.starts + lines.lengths - 1]
+    counts = np.clip(np.ceil(totals / step_px) + 1, 2, 512).astype(np.int64)
+    offsets = np.cumsum(totals + 1.0) - (totals + 1.0)  # strokes apart on one axis
+    first = np.cumsum(counts) - counts
+    wanted = np.repeat(np.arange(len(items)), counts)
+    local = np.arange(counts.sum()) - first[wanted]
+    at = offsets[wanted] + local * (totals / np.maximum(counts - 1, 1))[wanted]
+    xp = along + offsets[line_of]
+    pts = np.column_stack([np.interp(at, xp, px[:, 0]), np.interp(at, xp, px[:, 1])])
+    last = first + counts - 1
+    ahead, behind = np.arange(len(pts)) + 1, np.arange(len(pts)) - 1
+    ahead[last], behind[first] = last, first  # one-sided differences at each stroke's ends
+    tangent = pts[ahead] - pts[behind]
+    normal = np.column_stack([tangent[:, 1], -tangent[:, 0]])
+    normal /= np.maximum(np.hypot(normal[:, 0], normal[:, 1]), 1e-12)[:, None]
+    away = np.array([(c.kind == "ridge") != bool(c.flip) for _, c in items])
+    normal[away[wanted]] *= -1.0
+    rows = np.hstack([pts, normal])
+    per_item = split_rows(rows, counts)
+    out: list[list[np.ndarray]] = [[] for _ in shapes]
+    for (k, _), block in zip(items, per_item):
+        out[k].append(block)
+    return [np.vstack(blocks) if len(blocks) > 1 else blocks[0] if blocks else empty for blocks in out]
 
 
 def segment_field(points: np.ndarray, segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

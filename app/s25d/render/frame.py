@@ -17,7 +17,7 @@ from s25d.render.contour import CONSTRAINT_STEP_PX, SEGMENT_PX, contour_samples_
 from s25d.render.grid import ShadedParts, pack_parts
 from s25d.render.host_block import GridSettings
 from s25d.model.document import Stroke
-from s25d.render.polyline import Rings, decimate_for_screen, decimate_rings
+from s25d.render.polyline import Rings, decimate_for_screen, decimated_rings
 from s25d.render.fringe import FLOATS as FRINGE_FLOATS
 from s25d.render.fringe import fill_fringes, fringe_strip_lengths, miter_normals, stroke_fringe
 from s25d.render.strokes import stroke_triangles
@@ -225,7 +225,7 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
                     paths.append(path)
     model = Rings.of(paths)
     pixels = Rings(camera.to_pixels(model.points), model.starts, model.lengths)
-    thin = Rings.of(decimate_rings(pixels, step_px))
+    thin = decimated_rings(pixels, step_px)
     owner = np.array(owners, dtype=np.int64)
     per_ring = thin.split(thin.points)
     rings: list[list[np.ndarray]] = [[] for _ in range(count)]

@@ -90,10 +90,10 @@ def split_rows(values: np.ndarray, counts: np.ndarray) -> list[np.ndarray]:
     return [values[start:end] for start, end in zip([0] + ends[:-1], ends)]
 
 
-def decimate_rings(rings: Rings, step_px: float, turn_deg: float = 8.0, max_points: int = 4096) -> list[np.ndarray]:
-    """``decimate_for_screen`` of many closed rings at once (one array per ring, same rule)."""
+def decimated_rings(rings: Rings, step_px: float, turn_deg: float = 8.0, max_points: int = 4096) -> Rings:
+    """``decimate_for_screen`` of many closed rings at once (the same rule), kept in one array."""
     if not len(rings.points):
-        return []
+        return Rings(np.zeros((0, 2)), np.zeros(0, np.int64), np.zeros(0, np.int64))
     pts = rings.points
     # Edges by slicing, x and y as contiguous arrays: gathers and strided columns cost
     # several times more than the arithmetic here. Edge i ends at point i (its ring's
@@ -118,9 +118,12 @@ def decimate_rings(rings: Rings, step_px: float, turn_deg: float = 8.0, max_poin
     keep[rings.starts] = True
     keep[rings.lengths[ring_of] <= 8] = True  # short rings are kept as they are
     kept_per_ring = np.bincount(ring_of[keep], minlength=len(rings.lengths))
-    kept = split_rows(pts[keep], kept_per_ring)
-    originals = rings.split(pts)
-    return [resample(original, True, max_points) if len(ring) > max_points else ring for ring, original in zip(kept, originals)]
+    if kept_per_ring.max(initial=0) > max_points:  # rare: such rings are resampled instead
+        kept = split_rows(pts[keep], kept_per_ring)
+        originals = rings.split(pts)
+        return Rings.of([resample(original, True, max_points) if len(ring) > max_points else ring
+                         for ring, original in zip(kept, originals)])
+    return Rings(pts[keep], np.cumsum(kept_per_ring) - kept_per_ring, kept_per_ring)
 
 
 def winding_numbers(test_points: np.ndarray, rings: list[np.ndarray]) -> np.ndarray:
@@ -176,6 +179,10 @@ class Rings:
     def split(self, values: np.ndarray) -> list[np.ndarray]:
         """``values`` (one row per point) cut back into one array per ring."""
         return split_rows(values, self.lengths)
+
+    def split_points(self) -> list[np.ndarray]:
+        """The points, one array per ring."""
+        return split_rows(self.points, self.lengths)
 
     def edge_lengths(self) -> np.ndarray:
         """Length of the edge from every point to its successor (closing edges included)."""
