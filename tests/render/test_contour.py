@@ -106,3 +106,38 @@ def test_segment_integral_beats_the_point_sum_with_a_fifth_of_the_samples():
     assert np.percentile(by_segments, 99) < np.percentile(by_points, 99)
     assert by_segments.max() < by_points.max()
     assert by_segments.mean() < 0.1
+
+
+def test_fill_fringe_strip_is_the_edge_quads_and_nothing_between_rings():
+    """The fill fringe is one triangle strip over all rings: its triangles cover exactly the
+    quads (inner_i, outer_i, outer_j, inner_j) of every ring edge, and the joins between rings
+    add no area (a triangle bridging two rings would smear colour across a hole)."""
+    from s25d.render.fringe import FLOATS, fill_fringes, fringe_strip_lengths, miter_normals
+    from s25d.render.polyline import Rings
+
+    outer = circle(0, 0, 120, 40)
+    hole = circle(10, -5, 40, 17, clockwise=True)
+    island = rect(-30, -30, -10, -12)
+    rings = Rings.of([outer, hole, island])
+    flips = np.array([False, True, False])
+    width = 1.0
+    strip = fill_fringes(rings, flips, np.zeros(3), width)
+    assert strip.shape == (int(fringe_strip_lengths(rings.lengths).sum()), FLOATS)
+
+    def area(a, b, c):
+        return 0.5 * abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1]))
+
+    xy = strip[:, :2]
+    strip_area = area(xy[:-2], xy[1:-1], xy[2:]).sum()
+    offsets = miter_normals(rings, flips)
+    inner, outer_pts = rings.points - offsets * width, rings.points + offsets * width
+    nxt = rings.next_index()
+    quads = area(inner, outer_pts, outer_pts[nxt]) + area(inner, outer_pts[nxt], inner[nxt])
+    np.testing.assert_allclose(strip_area, quads.sum(), rtol=1e-9)
+    # Each ring's range draws alone: its first two vertices make degenerate triangles only.
+    first = 0
+    for length in fringe_strip_lengths(rings.lengths):
+        part = xy[first:first + length]
+        assert area(part[:1], part[1:2], part[2:3])[0] == pytest.approx(0.0, abs=1e-9)
+        assert area(part[1:2], part[2:3], part[3:4])[0] == pytest.approx(0.0, abs=1e-9)
+        first += length

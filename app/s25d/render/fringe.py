@@ -80,22 +80,24 @@ def fill_fringes(
     count, ring_count = len(rings.points), len(rings.lengths)
     unit = offsets / np.maximum(np.hypot(offsets[:, 0], offsets[:, 1]), 1e-12)[:, None]
     ring_of = rings.ring_of()
-    pairs = np.empty((count + 2 * ring_count, 2, FLOATS))
-    at = np.arange(count) + 2 * ring_of + 1  # the pair of each point
-    pairs[at, 0, 0:2] = rings.points + offsets * width
-    pairs[at, 1, 0:2] = rings.points - offsets * width
-    pairs[at, 0, 2:4] = unit
-    pairs[at, 1, 2:4] = unit
-    pairs[at, 0, 4] = width
-    pairs[at, 1, 4] = -width
-    pairs[at, :, 5] = np.asarray(parts, dtype=np.float64)[ring_of][:, None]
+    # Each point's pair, written contiguously; then one gather lays the pairs out ring by ring.
+    per_point = np.empty((count, 2, FLOATS))
+    per_point[:, 0, 0:2] = rings.points + offsets * width
+    per_point[:, 1, 0:2] = rings.points - offsets * width
+    per_point[:, :, 2:4] = unit[:, None, :]
+    per_point[:, 0, 4] = width
+    per_point[:, 1, 4] = -width
+    per_point[:, :, 5] = np.asarray(parts, dtype=np.float64)[ring_of][:, None]
     ring_index = np.arange(ring_count)
-    firsts = at[rings.starts]
-    pairs[rings.starts + rings.lengths + 2 * ring_index + 1] = pairs[firsts]  # closing pair
     joins = rings.starts + 2 * ring_index
-    pairs[joins, 1] = pairs[firsts, 0]
-    pairs[joins[1:], 0] = pairs[firsts[:-1], 1]
-    pairs[joins[0], 0] = pairs[firsts[0], 0]
+    source = np.empty(count + 2 * ring_count, dtype=np.int64)
+    source[np.arange(count) + 2 * ring_of + 1] = np.arange(count)  # the pair of each point
+    source[rings.starts + rings.lengths + 2 * ring_index + 1] = rings.starts  # closing pair
+    source[joins] = rings.starts
+    pairs = per_point[source]
+    pairs[joins, 1] = per_point[rings.starts, 0]  # joins: (previous ring's i0, this ring's o0)
+    pairs[joins[1:], 0] = per_point[rings.starts[:-1], 1]
+    pairs[joins[0], 0] = per_point[rings.starts[0], 0]
     return pairs.reshape(-1, FLOATS)
 
 
