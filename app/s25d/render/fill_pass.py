@@ -122,10 +122,18 @@ class FillPass:
 
     def cover_solid(self, first: int, fill_rule: str) -> None:
         """Fill the stencilled shape with the colour of cover quad ``first``."""
+        self.cover_solid_many([first], fill_rule)
+
+    def cover_solid_many(self, firsts: list[int], fill_rule: str) -> None:
+        """Fill the stencilled shapes with the colours of their cover quads (one draw)."""
         begin_cover(fill_rule)
         self.cover_program.use()
         self.cover_vao.bind()
-        GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, first, 4)
+        if len(firsts) == 1:
+            GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, firsts[0], 4)
+        else:
+            GL.glMultiDrawArrays(GL.GL_TRIANGLE_STRIP, np.array(firsts, dtype=np.int32),
+                                 np.full(len(firsts), 4, dtype=np.int32), len(firsts))
 
     def release(self) -> None:
         for item in (self.fan_vao, self.cover_vao, self.fringe_vao, self.fan_buffer, self.cover_buffer, self.fringe_buffer):

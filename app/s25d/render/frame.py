@@ -193,19 +193,20 @@ class FillOutlines:
     ring_owner: np.ndarray | None = None  # (R,) the shape of each ring of ``thin``
     ring_flips: np.ndarray | None = None  # (R,) filled on the ring's right
     offsets: np.ndarray | None = None  # (N, 2) miter normals of ``thin``'s points (fringe.miter_normals)
-    pixels: Rings | None = None  # the same rings before thinning (one per ring of ``thin``)
-
-    def shaded_pixels(self, shaded_of_shape: np.ndarray) -> tuple[Rings, np.ndarray] | None:
-        """The unthinned rings of the shapes with ``shaded_of_shape[shape] >= 0``, and each ring's
-        shaded index (contour.contour_samples_many's ``pixels``)."""
-        if self.pixels is None or self.ring_owner is None:
+    def shaded_rings(self, shaded_of_shape: np.ndarray) -> tuple[Rings, np.ndarray] | None:
+        """The stencil rings of the shapes with ``shaded_of_shape[shape] >= 0``, and each ring's
+        shaded index (contour.contour_samples_many's ``pixels``): the contour normals are
+        sampled along the very outline that is drawn (within a fraction of a pixel of the
+        unthinned one, and a third of its points to resample)."""
+        src = self.thin
+        if src is None or self.ring_owner is None:
             return None
         shaded = shaded_of_shape[self.ring_owner]
         chosen = shaded >= 0
         if chosen.all():
-            return self.pixels, shaded
-        lengths = self.pixels.lengths[chosen]
-        points = self.pixels.points[chosen[self.pixels.ring_of()]]
+            return src, shaded
+        lengths = src.lengths[chosen]
+        points = src.points[chosen[src.ring_of()]]
         return Rings(points, np.cumsum(lengths) - lengths, lengths), shaded[chosen]
 
 
@@ -273,7 +274,7 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     fan_count = fan_counts.tolist()
     for index in set(owners):
         fan_ranges[index] = (fan_first[index], fan_count[index])
-    return FillOutlines(rings, rects, flips, fans, fan_ranges, thin, owner, ring_flips, offsets, pixels)
+    return FillOutlines(rings, rects, flips, fans, fan_ranges, thin, owner, ring_flips, offsets)
 
 
 def add_fill_fringes(builder: FrameBuilder, outlines: FillOutlines, parts_by_shape: dict[int, PartDraw]) -> None:
@@ -354,7 +355,7 @@ def build_frame(
         shaded_of_shape[index] = part.shaded_index
     samples = contour_samples_many(
         shaded_shapes, camera, segment_px * supersampling, CONSTRAINT_STEP_PX * supersampling, shaded_flips,
-        outlines.shaded_pixels(shaded_of_shape),
+        outlines.shaded_rings(shaded_of_shape),
     )
     screen = (-COVER_MARGIN_PX, -COVER_MARGIN_PX, camera.width + COVER_MARGIN_PX, camera.height + COVER_MARGIN_PX)
     rules = [shape.fill_rule for shape in shaded_shapes]

@@ -94,6 +94,7 @@ class ShadedParts:
     draws: list[list[tuple[int, int]]]  # per shaded part, its patch ranges
     samples: list[ContourSamples]  # per shaded part (kept for inspection and tests)
     triangles: list[int]  # per shaded part, the triangles its grid tessellates into
+    tes_vertices: list[int] | None = None  # per shaded part, its evaluation-shader invocations
 
 
 def pack_parts(
@@ -118,7 +119,7 @@ def pack_parts(
     """
     count = len(samples)
     if count == 0:
-        return ShadedParts(np.zeros((0, 4), np.float32), np.zeros(0, dtype=PATCH_DTYPE), [], samples, [])
+        return ShadedParts(np.zeros((0, 4), np.float32), np.zeros(0, dtype=PATCH_DTYPE), [], samples, [], [])
     box = np.asarray(rects, dtype=np.float64).reshape(count, 4)
     seg_counts = np.array([len(s.segments) for s in samples], dtype=np.int64)
     con_counts = np.array([len(s.constraints) for s in samples], dtype=np.int64)
@@ -154,10 +155,11 @@ def pack_parts(
     levels = np.clip(np.ceil((patch_rects[:, 2:] - patch_rects[:, :2]).astype(np.float32) / cells[owner, None].astype(np.float32)),
                      1, grid.max_level).astype(np.int64)
     triangles = np.bincount(owner, weights=2 * levels[:, 0] * levels[:, 1], minlength=count).astype(np.int64).tolist()
+    tes = np.bincount(owner, weights=(levels[:, 0] + 1) * (levels[:, 1] + 1), minlength=count).astype(np.int64).tolist()
     first = (np.cumsum(per_part) - per_part).tolist()
     draws = [[] if n == 0 else [(f, 1)] if n == 1 else draw_ranges(pieces[k], f, float(cells[k]), grid)  # type: ignore[index]
              for k, (f, n) in enumerate(zip(first, per_part.tolist()))]
     patches = np.zeros(len(patch_rects), dtype=PATCH_DTYPE)
     patches["rect"] = patch_rects
     patches["part"] = owner
-    return ShadedParts(texels, patches, draws, samples, triangles)
+    return ShadedParts(texels, patches, draws, samples, triangles, tes)

@@ -24,6 +24,7 @@ from s25d.errors import S25DError, ShaderCompileError
 from s25d.model.anchors import view_rotation
 from s25d.model.document import Document
 from s25d.model.view import ViewAt
+from s25d.render.batches import Batch, grid_ranges, group_parts
 from s25d.render.camera import Camera, fit_camera
 from s25d.render.contour import SEGMENT_PX
 from s25d.render.effect_params import FIRST_EFFECT_TEXTURE_UNIT, ImageTextures, set_values, texture_units
@@ -114,6 +115,7 @@ class Renderer:
         self.antialias = antialias
         self.grid = grid or GridSettings()
         self.segment_px = float(segment_px)
+        self.batch_parts = True  # draw consecutive parts that cannot overlap as one (render/batches.py)
         self.timing = FrameTiming()
         self.debug = _platform.gl_debug_enabled()
         self.programs = ProgramCache()
@@ -326,9 +328,11 @@ class Renderer:
         current_values: dict[int, str] = {}  # program id -> the material whose values it holds
         bound: dict[int, int] = {}  # texture unit -> texture id bound there this frame
         GL.glPatchParameteri(GL.GL_PATCH_VERTICES, 1)  # every grid draw; given back by SavedState
-        for part in frame.parts:
+        batches = group_parts(frame.parts, shadings, frame.shaded) if self.batch_parts else [Batch([p]) for p in frame.parts]
+        for batch in batches:
+            part = batch.parts[0]  # a batch of several parts has no strokes (batches.joins)
             if part.fill != "none":
-                calls += self._draw_fill(doc, frame, part, shadings, spheres, mode, current_values, bound)
+                calls += self._draw_fill(doc, frame, batch, shadings, spheres, mode, current_values, bound)
             if part.stroke_cover_first >= 0:  # a normal map draws strokes flat, n = (0, 0, 1)
                 self.fill.stencil_union(part.stroke_fan)
                 self.fill.fringe_solid(part.stroke_fringe, "nonzero", part.stroke_color)
@@ -341,25 +345,27 @@ class Renderer:
         self,
         doc: Document,
         frame: FrameGeometry,
-        part: PartDraw,
+        batch: Batch,
         shadings: list[Shading],
         spheres: Spheres,
         mode: Mode,
         current_values: dict[int, str],
         bound: dict[int, int],
     ) -> int:
-        """Stencil a part's contour and cover it, solid or shaded (grid, sphere, fur); ``bound``
+        """Stencil a batch's contours and cover them, solid or shaded (grid, sphere, fur): one
+        part, or consecutive parts that may be drawn as one (render/batches.py); ``bound``
         (unit -> texture) skips binding again what an earlier part of the frame bound."""
-        self.fill.stencil(part.fan, part.fill_rule)
+        part = batch.parts[0]
+        self.fill.stencil(batch.fan, part.fill_rule)
         if part.fill == "solid":
-            self.fill.fringe_solid(part.fringe, part.fill_rule, part.color, strip=True)
-            self.fill.cover_solid(part.cover_first, part.fill_rule)
+            self.fill.fringe_solid(batch.fringe, part.fill_rule, part.color, strip=True)
+            self.fill.cover_solid_many([p.cover_first for p in batch.parts], part.fill_rule)
             return 3
-        ranges = frame.shaded.draws[part.shaded_index]
+        ranges = grid_ranges(batch, frame.shaded)
         if mode == "normals":
             begin_fringe(part.fill_rule)
             self.shaded.normals_fringe_program().use()
-            self.fill.draw_fringe(part.fringe, strip=True)
+            self.fill.draw_fringe(batch.fringe, strip=True)
             begin_cover(part.fill_rule)
             self.shaded.normals_program().use()
             self.shaded.bind_inputs()
@@ -377,11 +383,11 @@ class Renderer:
             bound[SAMPLES_UNIT] = self.shaded.samples.texture.id
         begin_fringe(part.fill_rule)
         self._use_with_values(self.shaded.shape_program(spec, fringe=True), spec, material.id, values, current_values)
-        self.fill.draw_fringe(part.fringe, strip=True)
+        self.fill.draw_fringe(batch.fringe, strip=True)
         begin_cover(part.fill_rule)
         self._use_with_values(self.shaded.shape_program(spec), spec, material.id, values, current_values)
         self.shaded.bind_grid()  # the samples are still bound from the fringe
-        if spec.geometry_glsl:
+        if spec.geometry_glsl:  # (alone in its batch: the fur pass follows each part's cover)
             self.shaded.capture.begin(frame.shaded.triangles[part.shaded_index])
         calls = 2 + self.shaded.draw(ranges)
         if spec.geometry_glsl:

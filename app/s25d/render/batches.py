@@ -1,0 +1,98 @@
+"""Consecutive parts drawn as one: fewer passes, the same picture.
+
+Each part is drawn by three passes (stencil, fringe, cover), about 25 GL calls, in back-to-front
+order. Consecutive parts whose rectangles are apart (by more than a fringe can reach past its
+cover rectangle: the miter limit, in pixels, plus one) touch disjoint pixels and stencil samples,
+so their stencils can be written by one draw, their fringes by one and their covers by one: the
+order between them cannot show. A batch also needs the same fill rule, the same way of drawing
+(one material with an effect that has no geometry pass, whose per-part pass order would show,
+or one solid colour), no strokes, and ranges that follow each other in the frame's buffers
+(they do: the CPU stage lays parts out in drawing order). On the bunny, 17 parts make 7 to 11
+batches; each batch saves its extra parts' state changes (``docs/PERFORMANCE.md``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from s25d.render.frame import PartDraw
+from s25d.render.grid import MAX_TES_VERTICES, ShadedParts
+from s25d.render.materials import Shading
+from s25d.render.strokes import MITER_LIMIT
+
+APART_PX = MITER_LIMIT + 1.0  # a fringe reaches at most the miter limit past its contour
+
+
+@dataclass
+class Batch:
+    """Parts drawn together; ``parts[0]`` gives the state (rule, material, colour)."""
+
+    parts: list[PartDraw] = field(default_factory=list)
+
+    @property
+    def fan(self) -> tuple[int, int]:
+        return self.parts[0].fan[0], sum(part.fan[1] for part in self.parts)
+
+    @property
+    def fringe(self) -> tuple[int, int]:
+        return self.parts[0].fringe[0], sum(part.fringe[1] for part in self.parts)
+
+
+def _apart(a: tuple[float, float, float, float], b: tuple[float, float, float, float], margin: float) -> bool:
+    return a[2] + margin < b[0] or b[2] + margin < a[0] or a[3] + margin < b[1] or b[3] + margin < a[1]
+
+
+def _follows(first: tuple[int, int], second: tuple[int, int]) -> bool:
+    return first[0] + first[1] == second[0]
+
+
+def joins(batch: Batch, part: PartDraw, shadings: list[Shading], shaded: ShadedParts, margin: float = APART_PX) -> bool:
+    """Whether ``part`` (next in drawing order) can be drawn with ``batch``."""
+    head, last = batch.parts[0], batch.parts[-1]
+    if part.fill != head.fill or part.fill == "none" or part.fill_rule != head.fill_rule or head.stroke_cover_first >= 0:
+        return False
+    if part.stroke_cover_first >= 0 or not _follows(last.fan, part.fan) or not _follows(last.fringe, part.fringe):
+        return False
+    if part.fill == "shaded":
+        mine, theirs = shadings[part.view_index], shadings[head.view_index]
+        if mine.effect is None or mine.effect.geometry_glsl or mine.material is None or theirs.material is None:
+            return False
+        if mine.material.id != theirs.material.id or mine.effect is not theirs.effect:
+            return False
+        if part.shaded_index != last.shaded_index + 1:
+            return False
+    elif not np.array_equal(part.color, head.color):
+        return False
+    return all(_apart(part.rect_px, other.rect_px, margin) for other in batch.parts)
+
+
+def group_parts(parts: list[PartDraw], shadings: list[Shading], shaded: ShadedParts,
+                margin: float = APART_PX) -> list[Batch]:
+    """The frame's parts in drawing order, as batches of consecutive parts (most of one part)."""
+    batches: list[Batch] = []
+    for part in parts:
+        if batches and joins(batches[-1], part, shadings, shaded, margin):
+            batches[-1].parts.append(part)
+        else:
+            batches.append(Batch([part]))
+    return batches
+
+
+def grid_ranges(batch: Batch, shaded: ShadedParts) -> list[tuple[int, int]]:
+    """The batch's patch ranges, consecutive parts' merged while a draw stays under llvmpipe's
+    limit of MAX_TES_VERTICES evaluation vertices (grid.py)."""
+    ranges: list[tuple[int, int]] = []
+    budget = 0
+    tes = shaded.tes_vertices
+    for part in batch.parts:
+        own = shaded.draws[part.shaded_index]
+        cost = tes[part.shaded_index] if tes is not None else MAX_TES_VERTICES
+        if len(own) == 1 and ranges and budget + cost <= MAX_TES_VERTICES and _follows(ranges[-1], own[0]):
+            first, count = ranges[-1]
+            ranges[-1] = (first, count + own[0][1])
+            budget += cost
+        else:
+            ranges.extend(own)
+            budget = cost if len(own) == 1 else MAX_TES_VERTICES  # a split part starts no merge
+    return ranges

@@ -1,0 +1,103 @@
+"""Consecutive parts drawn as one batch (render/batches.py) give the very same picture as part by
+part, with fewer draw calls, and parts that could overlap are never batched."""
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pytest
+
+from s25d.bench import scenarios
+from s25d.io.archive import load_document
+from s25d.model.document import Material
+from s25d.model.interpolate import interpolate_view
+from s25d.plugin_host.manager import load_effects
+from s25d.render.batches import APART_PX, group_parts
+from s25d.render.frame import build_frame
+from s25d.render.renderer import Renderer, fit_camera, render_view_image
+from s25d.resources import sample
+
+pytestmark = pytest.mark.gl
+ORIENTATIONS = [(0.0, 0.0), (15.0, 35.0), (-20.0, 140.0), (40.0, -100.0)]
+
+
+@pytest.fixture(scope="module")
+def bunny():
+    return load_document(sample("bunny.s25d"))
+
+
+@pytest.fixture(scope="module")
+def effects():
+    return load_effects(disable="third-party")
+
+
+def _both(doc, effects, pitch, yaw, mode="color"):
+    view = interpolate_view(doc, pitch, yaw)
+    camera = fit_camera(view, 320, 400)
+    renderer = Renderer(effects, samples=1)
+    try:
+        batched = render_view_image(doc, view, camera, time=0.5, mode=mode, renderer=renderer)
+        batched_calls = renderer.timing.draw_calls
+        renderer.batch_parts = False
+        single = render_view_image(doc, view, camera, time=0.5, mode=mode, renderer=renderer)
+        return batched, single, batched_calls, renderer.timing.draw_calls
+    finally:
+        renderer.release()
+
+
+@pytest.mark.parametrize("effect", ["s25d.phong", "s25d.solid", "s25d.envmap"])
+def test_batched_parts_draw_the_same_picture_with_fewer_draws(gl, bunny, effects, effect):
+    doc = scenarios.with_effect_everywhere(bunny, effects.get(effect))
+    fewer = 0
+    for pitch, yaw in ORIENTATIONS:
+        batched, single, batched_calls, single_calls = _both(doc, effects, pitch, yaw)
+        assert np.array_equal(batched, single), f"{effect} at ({pitch}, {yaw}): batching changed pixels"
+        assert batched_calls <= single_calls
+        fewer += single_calls - batched_calls
+    assert fewer > 0, "no part was ever batched"
+
+
+def test_the_bunny_as_drawn_and_its_normal_map_are_unchanged_by_batching(gl, bunny, effects):
+    for pitch, yaw in ORIENTATIONS[:2]:
+        batched, single, _, _ = _both(bunny, effects, pitch, yaw)
+        assert np.array_equal(batched, single)
+        batched, single, _, _ = _both(bunny, effects, pitch, yaw, mode="normals")
+        assert np.array_equal(batched, single)
+
+
+def test_only_parts_whose_rectangles_are_apart_share_a_batch(gl, bunny, effects):
+    doc = scenarios.with_effect_everywhere(bunny, effects.get("s25d.phong"))
+    renderer = Renderer(effects, samples=1)
+    try:
+        for pitch, yaw in ORIENTATIONS:
+            view = interpolate_view(doc, pitch, yaw)
+            camera = renderer.scene_camera(fit_camera(view, 640, 800))
+            plans, shadings = renderer.plan(doc, view, "color")
+            frame = build_frame(view, camera, plans, renderer.grid, renderer.segment_px)
+            batches = group_parts(frame.parts, shadings, frame.shaded)
+            assert [p for b in batches for p in b.parts] == frame.parts, "drawing order kept"
+            assert len(batches) < len(frame.parts)
+            for batch in batches:
+                for i, a in enumerate(batch.parts):
+                    for b in batch.parts[i + 1:]:
+                        ax0, ay0, ax1, ay1 = a.rect_px
+                        bx0, by0, bx1, by1 = b.rect_px
+                        assert (ax1 + APART_PX < bx0 or bx1 + APART_PX < ax0 or ay1 + APART_PX < by0
+                                or by1 + APART_PX < ay0), "overlapping parts batched"
+    finally:
+        renderer.release()
+
+
+def test_fur_parts_are_drawn_one_by_one(gl, bunny, effects):
+    """The fur pass of each part follows its cover (strands stick out of the rectangle), so a
+    geometry effect is never batched."""
+    doc = scenarios.with_effect_everywhere(bunny, effects.get("s25d.fur"))
+    renderer = Renderer(effects, samples=1)
+    try:
+        view = interpolate_view(doc, 10.0, 30.0)
+        camera = renderer.scene_camera(fit_camera(view, 320, 400))
+        plans, shadings = renderer.plan(doc, view, "color")
+        frame = build_frame(view, camera, plans, renderer.grid, renderer.segment_px)
+        assert all(len(batch.parts) == 1 for batch in group_parts(frame.parts, shadings, frame.shaded))
+    finally:
+        renderer.release()
