@@ -105,7 +105,9 @@ def painted_rects(image: QImage, tile: int = OVERLAY_TILE_PX) -> list[QRect]:
     bits.setsize(image.sizeInBytes())
     pixels = np.frombuffer(bits, np.uint32).reshape(height, image.bytesPerLine() // 4)[:, :width]
     whole = height // tile * tile  # reshape + max over whole tiles: 0.1 ms for 1024x768, reduceat 0.9 ms
-    rows = [pixels[:whole].reshape(-1, tile, width).max(axis=1)] + ([pixels[whole:].max(axis=0, keepdims=True)] if whole < height else [])
+    rows = [pixels[:whole].reshape(-1, tile, width).max(axis=1)]
+    if whole < height:
+        rows.append(pixels[whole:].max(axis=0, keepdims=True))
     by_row = np.vstack(rows)
     columns = -(-width // tile)
     padded = np.zeros((by_row.shape[0], columns * tile), np.uint32)
