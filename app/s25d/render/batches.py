@@ -35,6 +35,10 @@ class Batch:
         return self.parts[0].fan[0], sum(part.fan[1] for part in self.parts)
 
     @property
+    def fan_counts(self) -> tuple[int, ...]:
+        return tuple(count for part in self.parts for count in part.fan_counts)
+
+    @property
     def fringe(self) -> tuple[int, int]:
         return self.parts[0].fringe[0], sum(part.fringe[1] for part in self.parts)
 

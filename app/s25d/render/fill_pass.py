@@ -88,12 +88,21 @@ class FillPass:
         self.cover_buffer.upload(frame.cover_vertices)
         self.fringe_buffer.upload(frame.fringe_vertices)
 
-    def stencil(self, fan: tuple[int, int], fill_rule: str) -> None:
-        """Write one shape's winding numbers (range ``fan`` of the fan buffer) into the stencil."""
+    def stencil(self, fan: tuple[int, int], fill_rule: str, counts: tuple[int, ...] | None = None) -> None:
+        """Write shapes' winding numbers into the stencil: the triangle fans (one per ring, of
+        ``counts`` vertices each, consecutive from ``fan[0]``) of the fan buffer; without
+        ``counts``, range ``fan`` as separate triangles."""
         begin_stencil(fill_rule)
         self.fan_program.use()
         self.fan_vao.bind()
-        GL.glDrawArrays(GL.GL_TRIANGLES, fan[0], fan[1])
+        if counts is None:
+            GL.glDrawArrays(GL.GL_TRIANGLES, fan[0], fan[1])
+        elif len(counts) == 1:
+            GL.glDrawArrays(GL.GL_TRIANGLE_FAN, fan[0], counts[0])
+        elif counts:
+            sizes = np.array(counts, dtype=np.int32)
+            firsts = (fan[0] + np.cumsum(sizes) - sizes).astype(np.int32)
+            GL.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, firsts, sizes, len(sizes))
 
     def stencil_union(self, triangles: tuple[int, int]) -> None:
         """Mark every sample under the triangles (a stroke's overlapping pieces) as inside."""

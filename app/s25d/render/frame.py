@@ -41,7 +41,8 @@ class PartDraw:
     fill: FillKind
     fill_rule: str
     rect_px: tuple[float, float, float, float]
-    fan: tuple[int, int] = (0, 0)
+    fan: tuple[int, int] = (0, 0)  # the part's triangle fans (one per ring), ``fan_counts`` vertices each
+    fan_counts: tuple[int, ...] = ()
     cover_first: int = -1
     shaded_index: int = -1
     stroke_fan: tuple[int, int] = (0, 0)
@@ -187,8 +188,9 @@ class FillOutlines:
     rings: list[list[np.ndarray]]
     rects: list[tuple[float, float, float, float]]  # bounds of the rings plus the cover margin
     flips: list[np.ndarray]  # per ring of the shape: filled on its right (contour.inward_right_sides)
-    fans: np.ndarray  # (3T, 2) stencil fan triangles of every shape, shape after shape
-    fan_ranges: list[tuple[int, int]]  # per shape, into ``fans``
+    fans: np.ndarray  # (V, 2) stencil triangle fans of every ring of 3+ points, shape after shape
+    fan_ranges: list[tuple[int, int]]  # per shape, into ``fans``: all its fans
+    fan_counts: list[tuple[int, ...]]  # per shape, the vertices of each of its fans, in order
     thin: Rings | None = None  # every shape's stencil rings in one array, shape after shape
     ring_owner: np.ndarray | None = None  # (R,) the shape of each ring of ``thin``
     ring_flips: np.ndarray | None = None  # (R,) filled on the ring's right
@@ -235,8 +237,9 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     rects = [(0.0, 0.0, 0.0, 0.0)] * count
     flips = [np.zeros(0, dtype=bool)] * count
     fan_ranges = [(0, 0)] * count
+    fan_counts: list[tuple[int, ...]] = [()] * count
     if not len(thin.points):
-        return FillOutlines(rings, rects, flips, np.zeros((0, 2)), fan_ranges)
+        return FillOutlines(rings, rects, flips, np.zeros((0, 2)), fan_ranges, fan_counts)
     ring_of = thin.ring_of()
     lo = np.full((count, 2), np.inf)
     hi = np.full((count, 2), -np.inf)
@@ -259,22 +262,29 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     # the rings moved inward by ``inset_px`` (the fringe shades the half pixel inside the contour).
     offsets = miter_normals(thin, ring_flips)  # the stencil inset now, the fringes later
     corners = thin.points - offsets * inset_px if inset_px else thin.points
-    usable = thin.lengths[ring_of] >= 3
-    shape_of_point = owner[ring_of]
-    first_usable = np.full(count, len(thin.points) - 1, dtype=np.int64)
+    # One GL_TRIANGLE_FAN per ring of three or more points, (anchor, p0, ..., p_n-1, p0): n + 2
+    # vertices where separate triangles took 3n, written by one gather.
     usable_ring = thin.lengths >= 3  # a shape's first usable point starts its first usable ring
+    first_usable = np.full(count, len(thin.points) - 1, dtype=np.int64)
     np.minimum.at(first_usable, owner[usable_ring], thin.starts[usable_ring])
-    tris = np.empty((len(thin.points), 3, 2))
-    tris[:, 0] = corners[first_usable[shape_of_point]]
-    tris[:, 1] = corners
-    tris[:, 2] = thin.following(corners)
-    fans = tris[usable].reshape(-1, 2)
-    fan_counts = 3 * np.bincount(shape_of_point[usable], minlength=count)
-    fan_first = (np.cumsum(fan_counts) - fan_counts).tolist()
-    fan_count = fan_counts.tolist()
-    for index in set(owners):
-        fan_ranges[index] = (fan_first[index], fan_count[index])
-    return FillOutlines(rings, rects, flips, fans, fan_ranges, thin, owner, ring_flips, offsets)
+    block = np.where(usable_ring, thin.lengths + 2, 0)
+    block_start = np.cumsum(block) - block
+    source = np.empty(int(block.sum()), dtype=np.int64)
+    in_usable = usable_ring[ring_of]
+    point_ring = ring_of[in_usable]
+    source[block_start[point_ring] + 1 + np.flatnonzero(in_usable) - thin.starts[point_ring]] = np.flatnonzero(in_usable)
+    used = np.flatnonzero(usable_ring)
+    source[block_start[used]] = first_usable[owner[used]]
+    source[block_start[used] + thin.lengths[used] + 1] = thin.starts[used]
+    fans = corners[source]
+    blocks = block.tolist()
+    starts = block_start.tolist()
+    for index in sorted(set(owners)):
+        first, n = ring_first[index], int(ring_counts[index])
+        counts = tuple(b for b in blocks[first:first + n] if b)
+        fan_ranges[index] = (starts[first] if counts else 0, sum(counts))
+        fan_counts[index] = counts
+    return FillOutlines(rings, rects, flips, fans, fan_ranges, fan_counts, thin, owner, ring_flips, offsets)
 
 
 def add_fill_fringes(builder: FrameBuilder, outlines: FillOutlines, parts_by_shape: dict[int, PartDraw]) -> None:
@@ -347,6 +357,7 @@ def build_frame(
         if rings:
             first, length = outlines.fan_ranges[index]
             part.fan = (fans_first + first, length)
+            part.fan_counts = outlines.fan_counts[index]
             fringes[index] = part
         parts.append(part)
     add_fill_fringes(builder, outlines, fringes)

@@ -356,7 +356,7 @@ class Renderer:
         part, or consecutive parts that may be drawn as one (render/batches.py); ``bound``
         (unit -> texture) skips binding again what an earlier part of the frame bound."""
         part = batch.parts[0]
-        self.fill.stencil(batch.fan, part.fill_rule)
+        self.fill.stencil(batch.fan, part.fill_rule, batch.fan_counts)
         if part.fill == "solid":
             self.fill.fringe_solid(batch.fringe, part.fill_rule, part.color, strip=True)
             self.fill.cover_solid_many([p.cover_first for p in batch.parts], part.fill_rule)
