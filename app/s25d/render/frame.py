@@ -143,6 +143,16 @@ def half_extents(shapes: list[ShapeAt]) -> np.ndarray:
     return 0.5 * np.maximum(hi[:, 0] - lo[:, 0], hi[:, 1] - lo[:, 1])
 
 
+def shaded_half_extents(shapes: list[ShapeAt], indices: list[int], outlines: "FillOutlines", camera: Camera) -> list[float]:
+    """``half_extents`` of the shaded shapes (model units) from the bounds their stencil rings
+    already have (a vertex-thinned subset of their points: within a fraction of a pixel), except
+    for a shape with an open path, which the rings leave out."""
+    half_px = outlines.half_px
+    if half_px is None or any(not all(shape.closed) for shape in shapes):
+        return half_extents(shapes).tolist()
+    return [half_px[index] / camera.scale for index in indices]
+
+
 def stroke_geometry(shape: ShapeAt, camera: Camera, supersampling: int) -> tuple[np.ndarray, np.ndarray]:
     """Stroke triangles and fringe of a shape: every path of a stroke part or of a fill with a
     stroke, and the open paths of a fill (which cannot be filled), with the default stroke if none."""
@@ -195,6 +205,7 @@ class FillOutlines:
     ring_owner: np.ndarray | None = None  # (R,) the shape of each ring of ``thin``
     ring_flips: np.ndarray | None = None  # (R,) filled on the ring's right
     offsets: np.ndarray | None = None  # (N, 2) miter normals of ``thin``'s points (fringe.miter_normals)
+    half_px: list[float] | None = None  # per shape, half the longest side of its rings' bounds (pixels)
     def shaded_rings(self, shaded_of_shape: np.ndarray) -> tuple[Rings, np.ndarray] | None:
         """The stencil rings of the shapes with ``shaded_of_shape[shape] >= 0``, and each ring's
         shaded index (contour.contour_samples_many's ``pixels``): the contour normals are
@@ -253,6 +264,7 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     ring_counts = np.bincount(owner, minlength=count)
     ring_first = (np.cumsum(ring_counts) - ring_counts).tolist()  # rings are stored shape after shape
     bounds = np.hstack([lo - margin_px, hi + margin_px]).tolist()
+    half_px = (0.5 * np.maximum(hi[:, 0] - lo[:, 0], hi[:, 1] - lo[:, 1])).tolist()
     for index in sorted(set(owners)):
         first, n = ring_first[index], int(ring_counts[index])
         rects[index] = tuple(bounds[index])  # type: ignore[assignment]
@@ -284,7 +296,7 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
         counts = tuple(b for b in blocks[first:first + n] if b)
         fan_ranges[index] = (starts[first] if counts else 0, sum(counts))
         fan_counts[index] = counts
-    return FillOutlines(rings, rects, flips, fans, fan_ranges, fan_counts, thin, owner, ring_flips, offsets)
+    return FillOutlines(rings, rects, flips, fans, fan_ranges, fan_counts, thin, owner, ring_flips, offsets, half_px)
 
 
 def add_fill_fringes(builder: FrameBuilder, outlines: FillOutlines, parts_by_shape: dict[int, PartDraw]) -> None:
@@ -362,8 +374,11 @@ def build_frame(
         parts.append(part)
     add_fill_fringes(builder, outlines, fringes)
     shaded_of_shape = np.full(len(view.shapes), -1, dtype=np.int64)
+    shaded_indices = [0] * len(shaded_shapes)  # the view index of each shaded shape
     for index, part in fringes.items():
         shaded_of_shape[index] = part.shaded_index
+        if part.shaded_index >= 0:
+            shaded_indices[part.shaded_index] = index
     samples = contour_samples_many(
         shaded_shapes, camera, segment_px * supersampling, CONSTRAINT_STEP_PX * supersampling, shaded_flips,
         outlines.shaded_rings(shaded_of_shape),
@@ -371,5 +386,5 @@ def build_frame(
     screen = (-COVER_MARGIN_PX, -COVER_MARGIN_PX, camera.width + COVER_MARGIN_PX, camera.height + COVER_MARGIN_PX)
     rules = [shape.fill_rule for shape in shaded_shapes]
     extras = [(float(shape.opacity), float(shape.depth), float(half))
-              for shape, half in zip(shaded_shapes, half_extents(shaded_shapes))]
+              for shape, half in zip(shaded_shapes, shaded_half_extents(shaded_shapes, shaded_indices, outlines, camera))]
     return builder.geometry(parts, pack_parts(samples, rects, extras, grid, screen, rules))
