@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from s25d.render.contour import inward_right_sides
-from s25d.render.polyline import Rings
+from s25d.render.polyline import Rings, as_complex, as_points
 from s25d.render.strokes import MITER_LIMIT
 
 FRINGE_PX = 1.0
@@ -109,20 +109,23 @@ def fringe_strip_lengths(lengths: np.ndarray) -> np.ndarray:
 def miter_normals(rings: Rings, flips: np.ndarray, limit: float = MITER_LIMIT) -> np.ndarray:
     """Outward offsets per ring vertex (see ``Rings.vertex_normals``) along the bisector of its
     two edges, scaled so that moving by one of them moves both edges by one (up to ``limit``):
-    fringes and the stencil inset keep their width at sharp corners."""
-    dx, dy = rings.edge_vectors()
-    normal = np.column_stack([dy, -dx])
-    normal /= np.maximum(np.hypot(dy, dx), 1e-12)[:, None]
-    normal *= np.where(np.asarray(flips, dtype=bool), -1.0, 1.0)[rings.ring_of()][:, None]
+    fringes and the stencil inset keep their width at sharp corners.
+
+    In complex numbers (x + iy): the edge normal of edge e is -i e / |e| (right of travel),
+    about half the numpy calls of the same on (N, 2) columns."""
+    z = as_complex(rings.points)
+    edge = rings.following(z) - z
+    normal = edge * -1j / np.maximum(np.abs(edge), 1e-12)
+    normal *= np.where(np.asarray(flips, dtype=bool), -1.0, 1.0)[rings.ring_of()]
     before = np.empty_like(normal)  # each vertex's incoming edge normal, by slicing
     before[1:] = normal[:-1]
     used = rings.lengths > 0
     before[rings.starts[used]] = normal[(rings.starts + rings.lengths - 1)[used]]
     bisector = normal + before
-    size = np.hypot(bisector[:, 0], bisector[:, 1])
-    unit = np.where(size[:, None] > 1e-9, bisector / np.maximum(size, 1e-12)[:, None], normal)
-    cos_half = np.einsum("ij,ij->i", unit, normal)
-    return unit / np.maximum(cos_half, 1.0 / limit)[:, None]
+    size = np.abs(bisector)
+    unit = np.where(size > 1e-9, bisector / np.maximum(size, 1e-12), normal)
+    cos_half = (unit * normal.conj()).real
+    return as_points(unit / np.maximum(cos_half, 1.0 / limit))
 
 
 def stroke_fringe(

@@ -9,6 +9,16 @@ from dataclasses import dataclass
 import numpy as np
 
 
+def as_complex(points: np.ndarray) -> np.ndarray:
+    """(N, 2) float64 points as (N,) complex x + iy (a view when they are contiguous float64)."""
+    return np.ascontiguousarray(points, dtype=np.float64).view(np.complex128)[:, 0]
+
+
+def as_points(values: np.ndarray) -> np.ndarray:
+    """(N,) complex x + iy as (N, 2) float64 points (a view)."""
+    return np.ascontiguousarray(values, dtype=np.complex128).view(np.float64).reshape(-1, 2)
+
+
 def next_points(points: np.ndarray) -> np.ndarray:
     """Each vertex's successor around a closed ring: ``np.roll(points, -1, axis=0)``, several
     times cheaper on the short arrays of the per-frame CPU stage."""
@@ -95,20 +105,19 @@ def decimated_rings(rings: Rings, step_px: float, turn_deg: float = 8.0, max_poi
     if not len(rings.points):
         return Rings(np.zeros((0, 2)), np.zeros(0, np.int64), np.zeros(0, np.int64))
     pts = rings.points
-    # Edges by slicing, x and y as contiguous arrays: gathers and strided columns cost
-    # several times more than the arithmetic here. Edge i ends at point i (its ring's
-    # first point closes the ring); the edge out of a point is the next one's edge in.
-    x, y = np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1])
+    # Edges by slicing, as complex x + iy: edge i ends at point i (its ring's first point
+    # closes the ring); the edge out of a point is the next one's edge in.
+    z = as_complex(pts)
     used = rings.lengths > 0
     firsts, ends = rings.starts[used], (rings.starts + rings.lengths - 1)[used]
-    in_x, in_y = np.empty_like(x), np.empty_like(y)
-    in_x[1:], in_y[1:] = x[1:] - x[:-1], y[1:] - y[:-1]
-    in_x[firsts], in_y[firsts] = x[firsts] - x[ends], y[firsts] - y[ends]
-    out_x, out_y = np.empty_like(x), np.empty_like(y)
-    out_x[:-1], out_y[:-1] = in_x[1:], in_y[1:]
-    out_x[ends], out_y[ends] = in_x[firsts], in_y[firsts]
-    turn = np.abs(np.arctan2(in_x * out_y - in_y * out_x, in_x * out_x + in_y * out_y))
-    steps = np.hypot(in_x, in_y) / step_px + np.degrees(turn) / turn_deg
+    edge_in = np.empty_like(z)
+    edge_in[1:] = z[1:] - z[:-1]
+    edge_in[firsts] = z[firsts] - z[ends]
+    edge_out = np.empty_like(z)
+    edge_out[:-1] = edge_in[1:]
+    edge_out[ends] = edge_in[firsts]
+    turn = np.abs(np.angle(edge_out * edge_in.conj()))  # atan2(cross, dot) of the two edges
+    steps = np.abs(edge_in) / step_px + np.degrees(turn) / turn_deg
     ring_of = rings.ring_of()
     budget = np.cumsum(steps)
     budget -= (budget[rings.starts] - steps[rings.starts])[ring_of]  # each ring's own running sum
@@ -186,7 +195,8 @@ class Rings:
 
     def edge_lengths(self) -> np.ndarray:
         """Length of the edge from every point to its successor (closing edges included)."""
-        return np.hypot(*self.edge_vectors())
+        z = as_complex(self.points)
+        return np.abs(self.following(z) - z)
 
     def following(self, values: np.ndarray) -> np.ndarray:
         """``values[self.next_index()]`` (one row per point), by slicing: each point's
@@ -214,15 +224,14 @@ class Rings:
 
     def vertex_normals(self, flips: np.ndarray) -> np.ndarray:
         """Unit normals to the right of the travel direction, negated on rings where ``flips``."""
-        pts = self.points
-        tangent = np.empty_like(pts)  # by slicing inside the rings, gathers only at their ends
-        tangent[1:-1] = pts[2:] - pts[:-2]
+        z = as_complex(self.points)
+        tangent = np.empty_like(z)  # by slicing inside the rings, gathers only at their ends
+        tangent[1:-1] = z[2:] - z[:-2]
         ends = np.concatenate([self.starts, self.starts + self.lengths - 1])[np.tile(self.lengths > 0, 2)]
-        tangent[ends] = pts[self.next_index()[ends]] - pts[self.previous_index()[ends]]
-        normal = np.column_stack([tangent[:, 1], -tangent[:, 0]])
-        normal /= np.maximum(np.hypot(normal[:, 0], normal[:, 1]), 1e-12)[:, None]
-        sign = np.where(np.asarray(flips, dtype=bool), -1.0, 1.0)[self.ring_of()]
-        return normal * sign[:, None]
+        tangent[ends] = z[self.next_index()[ends]] - z[self.previous_index()[ends]]
+        normal = tangent * -1j / np.maximum(np.abs(tangent), 1e-12)  # (ty, -tx) / |t|
+        normal *= np.where(np.asarray(flips, dtype=bool), -1.0, 1.0)[self.ring_of()]
+        return as_points(normal)
 
     def resampled(self, counts: np.ndarray, edges: np.ndarray | None = None) -> "Rings":
         """Every ring resampled to ``counts[r]`` points evenly spaced by arc length (as
