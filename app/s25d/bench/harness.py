@@ -146,12 +146,18 @@ class BenchSession:
             interpolate_s, render_s = render(index)
             return interpolate_s, render_s, renderer_stages(renderer)
 
-        attempts = [run_frames(timed_frame, warmup, frames)]
-        for attempt in range(1, repeat):
-            attempts.append(run_frames(timed_frame, 0, frames, start=warmup + attempt * frames))
+        attempts, splits = [], []
+        for attempt in range(repeat):
+            if attempt == 0:
+                attempts.append(run_frames(timed_frame, warmup, frames))
+            else:
+                attempts.append(run_frames(timed_frame, 0, frames, start=warmup + attempt * frames))
+            # The same profiled frames after each attempt; the least disturbed split is kept,
+            # as the least disturbed timing is: on this kind of machine whole seconds run slow.
+            splits.append(profile_frames(profiled_frame, warmup + repeat * frames, profiled, self.wrapper_overhead_s,
+                                         self.counter_overhead_s))
         best = min(attempts, key=lambda times: median(times.total))
-        split = profile_frames(profiled_frame, warmup + repeat * frames, profiled, self.wrapper_overhead_s,
-                               self.counter_overhead_s)
+        split = min(splits, key=lambda one: median(one.cpu_part_thread))
         return {
             **best.summary(),
             "attempts_frame_ms": [round(median(times.total), 3) for times in attempts],

@@ -24,39 +24,74 @@ from s25d.render.frame import FrameGeometry
 from s25d.render.fringe import FLOATS as FRINGE_FLOATS
 
 
-def begin_stencil(fill_rule: str) -> None:
-    """State for writing a shape's winding numbers into the stencil (no colour)."""
-    GL.glColorMask(GL.GL_FALSE, GL.GL_FALSE, GL.GL_FALSE, GL.GL_FALSE)
-    GL.glStencilFunc(GL.GL_ALWAYS, 0, 0xFF)
-    if fill_rule == "evenodd":
-        GL.glStencilMask(0x01)
-        GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_INVERT)
-    else:
-        GL.glStencilMask(0xFF)
-        GL.glStencilOpSeparate(GL.GL_FRONT, GL.GL_KEEP, GL.GL_KEEP, GL.GL_INCR_WRAP)
-        GL.glStencilOpSeparate(GL.GL_BACK, GL.GL_KEEP, GL.GL_KEEP, GL.GL_DECR_WRAP)
+class StencilState:
+    """The colour mask and stencil state the passes last set, so that each pass sets only what
+    changed (every part's three passes switch between three states; about a fifth of the calls
+    were no change). ``forget()`` before the first pass of a frame: other code may have changed
+    the state, and after the passes ``SavedState.restore`` sets it all again."""
+
+    def __init__(self) -> None:
+        self.color: bool | None = None
+        self.mask: int | None = None
+        self.func: tuple[int, int, int] | None = None
+        self.ops: tuple | None = None
+
+    def forget(self) -> None:
+        self.color = self.mask = self.func = self.ops = None
+
+    def set(self, color: bool, mask: int, func: tuple[int, int, int], ops: tuple) -> None:
+        if color != self.color:
+            flag = GL.GL_TRUE if color else GL.GL_FALSE
+            GL.glColorMask(flag, flag, flag, flag)
+            self.color = color
+        if mask != self.mask:
+            GL.glStencilMask(mask)
+            self.mask = mask
+        if func != self.func:
+            GL.glStencilFunc(*func)
+            self.func = func
+        if ops != self.ops:
+            if len(ops) == 2:  # (front ops, back ops)
+                GL.glStencilOpSeparate(GL.GL_FRONT, *ops[0])
+                GL.glStencilOpSeparate(GL.GL_BACK, *ops[1])
+            else:
+                GL.glStencilOp(*ops)
+            self.ops = ops
 
 
+STATE = StencilState()
 FRINGE_MARK = 0x80  # stencil bit a fringe sets where it has blended, so overlaps blend once
 WINDING_BITS = 0x7F  # the winding count of nonzero fills (|winding| < 64 in practice)
+_NONZERO_OPS = ((GL.GL_KEEP, GL.GL_KEEP, GL.GL_INCR_WRAP), (GL.GL_KEEP, GL.GL_KEEP, GL.GL_DECR_WRAP))
+_INVERT_OPS = (GL.GL_KEEP, GL.GL_KEEP, GL.GL_INVERT)
+_ZERO_OPS = (GL.GL_ZERO, GL.GL_ZERO, GL.GL_ZERO)
+
+
+def begin_stencil(fill_rule: str) -> None:
+    """State for writing a shape's winding numbers into the stencil (no colour)."""
+    if fill_rule == "evenodd":
+        STATE.set(False, 0x01, (GL.GL_ALWAYS, 0, 0xFF), _INVERT_OPS)
+    else:
+        STATE.set(False, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _NONZERO_OPS)
 
 
 def begin_fringe(fill_rule: str) -> None:
     """State for the anti-aliasing fringe: colour only where the stencil says outside and no
     fringe of this shape has blended yet (its overlapping quads at sharp corners blend once)."""
-    GL.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-    GL.glStencilMask(FRINGE_MARK)
-    GL.glStencilFunc(GL.GL_EQUAL, 0, (0x01 if fill_rule == "evenodd" else WINDING_BITS) | FRINGE_MARK)
-    GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_INVERT)
+    STATE.set(True, FRINGE_MARK, (GL.GL_EQUAL, 0, (0x01 if fill_rule == "evenodd" else WINDING_BITS) | FRINGE_MARK),
+              _INVERT_OPS)
 
 
 def begin_cover(fill_rule: str) -> None:
     """State for drawing colour where the stencil says inside, zeroing it (fringe marks
     included: the cover rectangle holds the whole fringe) on the way."""
-    GL.glColorMask(GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE, GL.GL_TRUE)
-    GL.glStencilMask(0xFF)
-    GL.glStencilFunc(GL.GL_NOTEQUAL, 0, 0x01 if fill_rule == "evenodd" else WINDING_BITS)
-    GL.glStencilOp(GL.GL_ZERO, GL.GL_ZERO, GL.GL_ZERO)
+    STATE.set(True, 0xFF, (GL.GL_NOTEQUAL, 0, 0x01 if fill_rule == "evenodd" else WINDING_BITS), _ZERO_OPS)
+
+
+def begin_unclipped() -> None:
+    """State for colour everywhere (the fur strands over a part's fill), the stencil test passing
+    always; what it writes is zero, which the stencil holds everywhere between parts."""
+    STATE.set(True, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _ZERO_OPS)
 
 
 class FillPass:
@@ -106,10 +141,7 @@ class FillPass:
 
     def stencil_union(self, triangles: tuple[int, int]) -> None:
         """Mark every sample under the triangles (a stroke's overlapping pieces) as inside."""
-        GL.glColorMask(GL.GL_FALSE, GL.GL_FALSE, GL.GL_FALSE, GL.GL_FALSE)
-        GL.glStencilMask(0xFF)
-        GL.glStencilFunc(GL.GL_ALWAYS, 1, 0xFF)
-        GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
+        STATE.set(False, 0xFF, (GL.GL_ALWAYS, 1, 0xFF), (GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE))
         self.fan_program.use()
         self.fan_vao.bind()
         GL.glDrawArrays(GL.GL_TRIANGLES, triangles[0], triangles[1])

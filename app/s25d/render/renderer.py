@@ -28,7 +28,8 @@ from s25d.render.batches import Batch, grid_ranges, group_parts
 from s25d.render.camera import Camera, fit_camera
 from s25d.render.contour import SEGMENT_PX
 from s25d.render.effect_params import FIRST_EFFECT_TEXTURE_UNIT, ImageTextures, set_values, texture_units
-from s25d.render.fill_pass import FillPass, begin_cover, begin_fringe
+from s25d.render.fill_pass import STATE as STENCIL_STATE
+from s25d.render.fill_pass import FillPass, begin_cover, begin_fringe, begin_unclipped
 from s25d.render.frame import FrameGeometry, PartDraw, ShapePlan, build_frame
 from s25d.render.gl.objects import Program, Texture, check_gl
 from s25d.render.gl.state import SavedState
@@ -328,6 +329,9 @@ class Renderer:
         current_values: dict[int, str] = {}  # program id -> the material whose values it holds
         bound: dict[int, int] = {}  # texture unit -> texture id bound there this frame
         GL.glPatchParameteri(GL.GL_PATCH_VERTICES, 1)  # every grid draw; given back by SavedState
+        STENCIL_STATE.forget()  # the passes set only what changed from here on
+        self.shaded.capture.forget()
+        self._strand_uniforms: dict[int, tuple[float, int]] = {}
         batches = group_parts(frame.parts, shadings, frame.shaded) if self.batch_parts else [Batch([p]) for p in frame.parts]
         for batch in batches:
             part = batch.parts[0]  # a batch of several parts has no strokes (batches.joins)
@@ -338,6 +342,7 @@ class Renderer:
                 self.fill.fringe_solid(part.stroke_fringe, "nonzero", part.stroke_color)
                 self.fill.cover_solid(part.stroke_cover_first, "nonzero")
                 calls += 3
+        self.shaded.capture.unbind()
         self._check("shape passes")
         return calls
 
@@ -418,12 +423,13 @@ class Renderer:
         the grid triangles its shape pass captured."""
         program = self.shaded.fur_program(spec)
         self._use_with_values(program, spec, material_id, values, current_values)
-        k = self._factor
-        GL.glUniform1f(program.location("s25d_strand_width_px"), STRAND_WIDTH_PX * k)
-        GL.glUniform1i(program.location("s25d_fill_rule"), int(part.fill_rule == "evenodd"))
-        GL.glDisable(GL.GL_STENCIL_TEST)
+        uniforms = (STRAND_WIDTH_PX * self._factor, int(part.fill_rule == "evenodd"))
+        if self._strand_uniforms.get(program.id) != uniforms:  # set when they change, not per part
+            GL.glUniform1f(program.location("s25d_strand_width_px"), uniforms[0])
+            GL.glUniform1i(program.location("s25d_fill_rule"), uniforms[1])
+            self._strand_uniforms[program.id] = uniforms
+        begin_unclipped()
         self.shaded.capture.draw()
-        GL.glEnable(GL.GL_STENCIL_TEST)
         return 1
 
     def release(self) -> None:

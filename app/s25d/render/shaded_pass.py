@@ -37,6 +37,7 @@ class GridCapture:
         self.feedback = int(np.ravel(GL.glGenTransformFeedbacks(1))[0])
         LIVE["transform_feedback"] += 1
         self.vao = VertexArray()
+        self._bound = False
         self.buffer.upload(np.zeros(CAPTURE_BYTES // 4, np.float32))
         self._attach()
 
@@ -48,19 +49,32 @@ class GridCapture:
         GL.glBindVertexArray(0)
 
     def begin(self, triangles: int) -> None:
-        """Start capturing (room for ``triangles`` triangles) into the buffer."""
+        """Start capturing (room for ``triangles`` triangles) into the buffer; the feedback object
+        and buffer stay bound from one part to the next until ``unbind``."""
         needed = max(1, 3 * triangles) * CAPTURE_BYTES
         if needed > self.buffer.capacity:
             GL.glBindBuffer(GL.GL_TRANSFORM_FEEDBACK_BUFFER, self.buffer.id)
             self.buffer.capacity = max(needed, 2 * self.buffer.capacity)
             GL.glBufferData(GL.GL_TRANSFORM_FEEDBACK_BUFFER, self.buffer.capacity, None, self.buffer.usage)
-        GL.glBindTransformFeedback(GL.GL_TRANSFORM_FEEDBACK, self.feedback)
-        GL.glBindBufferBase(GL.GL_TRANSFORM_FEEDBACK_BUFFER, 0, self.buffer.id)
+            self._bound = False
+        if not self._bound:
+            GL.glBindTransformFeedback(GL.GL_TRANSFORM_FEEDBACK, self.feedback)
+            GL.glBindBufferBase(GL.GL_TRANSFORM_FEEDBACK_BUFFER, 0, self.buffer.id)
+            self._bound = True
         GL.glBeginTransformFeedback(GL.GL_TRIANGLES)
 
     def end(self) -> None:
         GL.glEndTransformFeedback()
-        GL.glBindTransformFeedback(GL.GL_TRANSFORM_FEEDBACK, 0)
+
+    def forget(self) -> None:
+        """Bind again at the next ``begin`` (a frame starts with the default object bound)."""
+        self._bound = False
+
+    def unbind(self) -> None:
+        """Give the default feedback object back (after a frame's last capture)."""
+        if self._bound:
+            GL.glBindTransformFeedback(GL.GL_TRANSFORM_FEEDBACK, 0)
+            self._bound = False
 
     def draw(self) -> None:
         """Draw what was captured last (as triangles) with the current program."""

@@ -86,6 +86,7 @@ class SavedState:
         GL.glViewport(*self.viewport)
         GL.glUseProgram(0)
         GL.glBindVertexArray(0)
+        GL.glBindTransformFeedback(GL.GL_TRANSFORM_FEEDBACK, 0)
         for target in ZEROED_BUFFERS:
             GL.glBindBuffer(target, 0)
         for unit in reversed(range(texture_units)):
