@@ -103,15 +103,21 @@ class ImageTextures:
         self._textures[key] = texture
         return texture
 
-    def bind(self, spec: EffectSpec, values: dict[str, Any], assets: dict[str, bytes]) -> None:
-        """Bind every texture parameter's image to its unit (built-in image for "" or a missing asset)."""
+    def bind(self, spec: EffectSpec, values: dict[str, Any], assets: dict[str, bytes],
+             bound: dict[int, int] | None = None) -> None:
+        """Bind every texture parameter's image to its unit (built-in image for "" or a missing
+        asset); ``bound`` (unit -> texture id, kept up to date) skips what is bound already."""
         for name, unit in texture_units(spec).items():
             value = values.get(name) or ""
             png = assets.get(value) if value else None
             png = png if png is not None else spec.default_texture(name)
             if png is None:
                 continue
-            self.texture(png, f"{spec.id}: {name}").bind(unit)
+            texture = self.texture(png, f"{spec.id}: {name}")
+            if bound is None or bound.get(unit) != texture.id:
+                texture.bind(unit)
+                if bound is not None:
+                    bound[unit] = texture.id
 
     def release(self) -> None:
         for texture in self._textures.values():

@@ -382,7 +382,7 @@ class Renderer:
             texture.bind(SPHERE_UNIT)
             bound[SPHERE_UNIT] = texture.id
         if spec.surface_glsl or spec.geometry_glsl:
-            self.images.bind(spec, values, doc.assets)  # units from FIRST_EFFECT_TEXTURE_UNIT on
+            self.images.bind(spec, values, doc.assets, bound)  # units from FIRST_EFFECT_TEXTURE_UNIT on
         if bound.get(SAMPLES_UNIT) != self.shaded.samples.texture.id:
             self.shaded.samples.bind(SAMPLES_UNIT)
             bound[SAMPLES_UNIT] = self.shaded.samples.texture.id
