@@ -76,7 +76,9 @@ class RenderTarget(_SizedFramebuffer):
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
         self.framebuffer = Framebuffer()
         self.framebuffer.attach_texture(GL.GL_COLOR_ATTACHMENT0, self.color)
-        self.framebuffer.attach_renderbuffer(GL.GL_DEPTH_STENCIL_ATTACHMENT, Renderbuffer(GL.GL_DEPTH24_STENCIL8, width, height))
+        # Stencil only: the passes use no depth test, and a byte a pixel where a packed depth and
+        # stencil buffer takes four is less memory for the rasteriser to touch every frame.
+        self.framebuffer.attach_renderbuffer(GL.GL_STENCIL_ATTACHMENT, Renderbuffer(GL.GL_STENCIL_INDEX8, width, height))
         self.framebuffer.check(f"render target {width}x{height}")
 
 
