@@ -38,6 +38,7 @@ from s25d.render.materials import MaterialResolver, Shading
 from s25d.render.programs import ProgramCache, build_program
 from s25d.render.shaded_pass import SAMPLES_UNIT, SPHERE_UNIT, ShadedPass
 from s25d.render.sphere_pass import ProxySpheres, sphere_state
+from s25d.render.targets import stencil_bits
 from s25d.render.targets import (
     Downsampler, MultisampleTarget, RenderTarget, blit_into, is_multisampled, supersampling_factor,
 )
@@ -249,14 +250,20 @@ class Renderer:
             timing.proxy_ms = (_time.perf_counter() - start) * 1e3
 
             start = _time.perf_counter()
-            target = self.scene_target(scene.width, scene.height)
-            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target.id)
+            # Straight into the caller's framebuffer when it has a stencil buffer and nothing is
+            # supersampled: the whole image is drawn anyway (cleared to the background first),
+            # and the scene target's memory and the copy out of it are saved.
+            direct = k == 1 and not (self.antialias == "msaa" and self.samples > 1) and stencil_bits(framebuffer) >= 8
+            target = None if direct else self.scene_target(scene.width, scene.height)
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer if target is None else target.id)
             GL.glViewport(0, 0, scene.width, scene.height)
             self._clear(doc, mode)
             self._begin_state()
             timing.draw_calls = self._draw_parts(doc, frame, shadings, spheres, mode)
             self._end_state()
-            if isinstance(target, MultisampleTarget) or (k == 1 and not is_multisampled(framebuffer)):
+            if target is None:
+                pass
+            elif isinstance(target, MultisampleTarget) or (k == 1 and not is_multisampled(framebuffer)):
                 blit_into(target, framebuffer)  # on llvmpipe a blit costs ~0.2 ms, the drawing pass ~15
             else:
                 self.downsampler.resolve(target, k, framebuffer)

@@ -10,10 +10,12 @@ work, which llvmpipe spreads over every core; on a real GPU either is cheap.
 """
 from __future__ import annotations
 
+import ctypes
 import math
 
 from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
+from OpenGL.raw.GL.VERSION import GL_3_0 as _raw30
 
 from s25d.render.gl.objects import Framebuffer, Program, Renderbuffer, Texture, VertexArray
 from s25d.render.gl.state import get_integer
@@ -110,6 +112,22 @@ class Downsampler:
     def release(self) -> None:
         self.program.release()
         self.vao.release()
+
+
+_ATTACHMENT_PARAMETER = (ctypes.c_int * 1)()
+
+
+def stencil_bits(framebuffer: int) -> int:
+    """The stencil bits of ``framebuffer`` (0 or an FBO id; it is bound to GL_DRAW_FRAMEBUFFER),
+    0 when it has no stencil buffer; asked without raising a GL error either way."""
+    GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
+    attachment = GL.GL_STENCIL if framebuffer == 0 else GL.GL_STENCIL_ATTACHMENT
+    query = _raw30.glGetFramebufferAttachmentParameteriv
+    query(GL.GL_DRAW_FRAMEBUFFER, attachment, GL.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, _ATTACHMENT_PARAMETER)
+    if _ATTACHMENT_PARAMETER[0] == GL.GL_NONE:
+        return 0
+    query(GL.GL_DRAW_FRAMEBUFFER, attachment, GL.GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, _ATTACHMENT_PARAMETER)
+    return int(_ATTACHMENT_PARAMETER[0])
 
 
 def is_multisampled(framebuffer: int) -> bool:
