@@ -48,8 +48,6 @@ def test_bench_json_reports_every_field():
     assert machine["lp_num_threads"] == 2 and machine["software_renderer"] is True
     assert "llvmpipe" in machine["renderer"].lower()
     assert report["size"] == [320, 240] and report["frames"] == 3 and report["fill_parts"] >= 17
-    assert 0 < report["reference_ms"]["start"] < 1000 and 0 < report["reference_ms"]["end"] < 1000
-    assert "machine reference workload" in result.stderr
     assert {row["effect"] for row in report["effects"]} >= BUILTIN_EFFECTS
     for row in report["effects"]:
         _check_frame_row(row, 3)

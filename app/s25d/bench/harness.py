@@ -20,7 +20,7 @@ import numpy as np
 
 import s25d
 from s25d.bench import scenarios
-from s25d.bench.machine import BenchError, describe_machine, load_average, pin_llvmpipe_threads, reference_ms
+from s25d.bench.machine import BenchError, describe_machine, load_average, pin_llvmpipe_threads
 from s25d.errors import S25DError
 from s25d.model.document import Document
 
@@ -335,7 +335,6 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
     if not Path(model).is_file():
         raise BenchError(f"{model}: no such model file")
     load_start = load_average()
-    reference_start = reference_ms()
     started = time.perf_counter()
     session = BenchSession(options, log)
     try:
@@ -343,8 +342,7 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
         machine = session.machine
         log(f"renderer: {machine.renderer} / OpenGL {machine.gl_version}")
         log(f"LP_NUM_THREADS={machine.lp_num_threads} (cores: {machine.cores}; {machine.cpu})")
-        log(f"load average at start: {load_start[0]:.2f} {load_start[1]:.2f} {load_start[2]:.2f};"
-            f" machine reference workload {reference_start:.2f} ms of CPU time (lower is a faster machine)")
+        log(f"load average at start: {load_start[0]:.2f} {load_start[1]:.2f} {load_start[2]:.2f}")
         if machine.gl_debug:
             log("warning: S25D_GL_DEBUG is on: GL error checking slows every call; figures are pessimistic")
         if options.frames < MIN_TIMED_FRAMES_FOR_FIGURES:
@@ -382,7 +380,6 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
         "repeat": options.repeat,
         "machine": machine.as_dict(),
         "load_average": {"start": list(load_start), "end": list(load_average())},
-        "reference_ms": {"start": reference_start, "end": reference_ms()},
         "effects": effects,
         "shaded_parts": shaded,
         "sweeps": sweeps,

@@ -10,7 +10,6 @@ from __future__ import annotations
 import os
 import platform
 import sys
-import time
 from dataclasses import asdict, dataclass
 
 from s25d.errors import S25DError
@@ -60,36 +59,6 @@ def load_average() -> tuple[float, float, float]:
     except OSError:
         return (0.0, 0.0, 0.0)
     return (round(one, 2), round(five, 2), round(fifteen, 2))
-
-
-def reference_ms(rounds: int = 7) -> float:
-    """The thread CPU time (ms, best of ``rounds``) of a fixed workload shaped like the CPU stage
-    of a frame: a few hundred small numpy operations on arrays of a few thousand points and the
-    Python around them. It does not change with s25d's code, only with the machine: on a shared
-    host the same build measures 30-50 % slower some minutes than others, and this figure,
-    taken at the start and the end of a run, says which kind of minutes the run had."""
-    import numpy as np
-
-    points = np.random.default_rng(0).normal(size=(4096, 2))
-    best = float("inf")
-    for _ in range(rounds):
-        start = time.thread_time()
-        for _ in range(40):
-            z = points.view(np.complex128)[:, 0]
-            edges = np.concatenate((z[1:], z[:1])) - z
-            lengths = np.abs(edges)
-            cumulative = np.cumsum(lengths)
-            keep = np.floor(cumulative / 6.0)
-            mask = np.empty(len(keep), dtype=bool)
-            mask[0], mask[1:] = True, keep[1:] != keep[:-1]
-            thin = z[mask]
-            normals = (np.concatenate((thin[1:], thin[:1])) - thin) * -1j
-            normals /= np.maximum(np.abs(normals), 1e-12)
-            at = np.linspace(0.0, cumulative[-1], 512)
-            np.interp(at, cumulative, points[:, 0])
-            sum(float(v) for v in lengths[:64])
-        best = min(best, (time.thread_time() - start) * 1e3)
-    return round(best, 3)
 
 
 def cpu_model() -> str:

@@ -70,9 +70,7 @@ def markdown_tables(report: dict) -> str:
         f" anti-aliasing {report['antialias']}, median of {report['frames']} frames after {report['warmup_frames']} warm-up frames.",
         f"Renderer: `{machine['renderer']}`, OpenGL `{machine['gl_version']}`; LP_NUM_THREADS={machine['lp_num_threads']};"
         f" {machine['cores']} cores ({machine['cpu']}); load average {report['load_average']['start'][0]:.2f} at start,"
-        f" {report['load_average']['end'][0]:.2f} at end"
-        + (f"; machine reference workload {report['reference_ms']['start']:.2f} ms at start,"
-           f" {report['reference_ms']['end']:.2f} ms at end" if "reference_ms" in report else "") + ".",
+        f" {report['load_average']['end'][0]:.2f} at end.",
         "",
         "| effect (all parts) | fps | frame ms (p90) | CPU time ms (main thread) | CPU part ms: CPU time (wall) | interp | contours | upload | draw python | in draw calls | draws | GPU ms |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
