@@ -70,3 +70,28 @@ def test_direct_and_copied_frames_are_the_same_picture(gl):
         for framebuffer in framebuffers.values():
             framebuffer.release()
         renderer.release()
+
+
+def test_a_render_reports_progress_per_batch_and_stops_when_asked(gl):
+    from s25d.render.renderer import RenderCancelled
+
+    doc = load_document(sample("bunny.s25d"))
+    renderer = Renderer(load_effects(disable="third-party"), samples=1)
+    framebuffer = _framebuffer(200, 240, GL.GL_STENCIL_INDEX8)
+    try:
+        view = interpolate_view(doc, 10.0, 30.0)
+        camera = fit_camera(view, 200, 240)
+        steps: list[tuple[int, int]] = []
+        renderer.render(doc, view, camera, framebuffer=framebuffer.id, progress=lambda d, t: steps.append((d, t)) or True)
+        whole = _pixels(framebuffer, 200, 240)
+        total = steps[-1][1]
+        assert [d for d, _ in steps] == list(range(1, total + 1)) and total >= 4
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+        with pytest.raises(RenderCancelled):
+            renderer.render(doc, view, camera, framebuffer=framebuffer.id, progress=lambda d, t: d < 2)
+        assert int(GL.glGetIntegerv(GL.GL_FRAMEBUFFER_BINDING)) == framebuffer.id, "state given back after a cancel"
+        renderer.render(doc, view, camera, framebuffer=framebuffer.id)
+        assert np.array_equal(_pixels(framebuffer, 200, 240), whole), "the next frame is whole again"
+    finally:
+        framebuffer.release()
+        renderer.release()

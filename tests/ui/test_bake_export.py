@@ -96,9 +96,10 @@ def test_bake_dialog_fields_are_checked(qtbot):
         dialog.options()
 
 
-def test_a_big_png_export_shows_a_busy_dialog(qtbot, window, tmp_path, monkeypatch):
+def test_a_png_export_shows_its_progress_by_batches_then_a_busy_dialog_while_writing(qtbot, window, tmp_path, monkeypatch):
     assert window.files.open(ROOT / "samples" / "bunny.s25d")
     labels: list[str] = []
+    steps: list[tuple[int, int]] = []
 
     class Recording(QProgressDialog):
         def setLabelText(self, text: str) -> None:  # noqa: N802
@@ -106,10 +107,43 @@ def test_a_big_png_export_shows_a_busy_dialog(qtbot, window, tmp_path, monkeypat
             labels.append(text)
             assert self.isVisible()
 
+    class Counting(QProgressDialog):
+        def setValue(self, value: int) -> None:  # noqa: N802
+            super().setValue(value)
+            steps.append((value, self.maximum()))
+
     monkeypatch.setattr(exports, "QProgressDialog", Recording)
+    monkeypatch.setattr(long_work, "QProgressDialog", Counting)
     monkeypatch.setattr(exports, "BUSY_DIALOG_PIXELS", 64 * 64)
     window.exports.export_png(tmp_path / "small.png", (32, 32))
-    assert labels == []  # small: no dialog
+    assert labels == []  # small: no busy dialog for the encoding
+    steps.clear()
     window.exports.export_png(tmp_path / "big.png", (96, 64))
-    assert labels == ["Rendering the 96×64 image…", "Writing big.png…"]
+    assert labels == ["Writing big.png…"]
     assert window.exports.busy is None and Image.open(tmp_path / "big.png").size == (96, 64)
+    batches = [value for value, total in steps if value > 0]
+    assert len(batches) >= 4 and batches == sorted(batches), "one step per batch of parts, in order"
+    assert not list(tmp_path.glob(".*partial")), "no partial file left beside the export"
+
+
+def test_a_cancelled_png_export_writes_nothing_and_keeps_the_old_file(qtbot, window, tmp_path, monkeypatch):
+    assert window.files.open(ROOT / "samples" / "bunny.s25d")
+    target = tmp_path / "shot.png"
+    target.write_bytes(b"the old file")
+    shown: list[int] = []
+
+    class CancelAtSecondStep(QProgressDialog):
+        def setValue(self, value: int) -> None:  # noqa: N802
+            super().setValue(value)
+            shown.append(value)
+            if value >= 2:
+                self.cancel()
+
+    monkeypatch.setattr(long_work, "QProgressDialog", CancelAtSecondStep)
+    with pytest.raises(long_work.Cancelled):
+        window.exports.export_png(target, (400, 300))
+    assert 2 in shown and target.read_bytes() == b"the old file"
+    assert [p.name for p in tmp_path.glob("*shot.png*")] == ["shot.png"], "no partial file left"
+    monkeypatch.setattr(long_work, "QProgressDialog", QProgressDialog)
+    window.exports.export_png(target, (40, 30))  # the renderer and its context work on after a cancel
+    assert Image.open(target).size == (40, 30)

@@ -28,7 +28,8 @@ class StencilState:
     """The colour mask and stencil state the passes last set, so that each pass sets only what
     changed (every part's three passes switch between three states; about a fifth of the calls
     were no change). ``forget()`` before the first pass of a frame: other code may have changed
-    the state, and after the passes ``SavedState.restore`` sets it all again."""
+    the state, and after the passes ``SavedState.restore`` sets it all again. One per FillPass,
+    so per renderer and GL context: the editor's viewport may draw while an export's frame waits."""
 
     def __init__(self) -> None:
         self.color: bool | None = None
@@ -59,7 +60,6 @@ class StencilState:
             self.ops = ops
 
 
-STATE = StencilState()
 FRINGE_MARK = 0x80  # stencil bit a fringe sets where it has blended, so overlaps blend once
 WINDING_BITS = 0x7F  # the winding count of nonzero fills (|winding| < 64 in practice)
 _NONZERO_OPS = ((GL.GL_KEEP, GL.GL_KEEP, GL.GL_INCR_WRAP), (GL.GL_KEEP, GL.GL_KEEP, GL.GL_DECR_WRAP))
@@ -67,37 +67,38 @@ _INVERT_OPS = (GL.GL_KEEP, GL.GL_KEEP, GL.GL_INVERT)
 _ZERO_OPS = (GL.GL_ZERO, GL.GL_ZERO, GL.GL_ZERO)
 
 
-def begin_stencil(fill_rule: str) -> None:
+def begin_stencil(fill_rule: str, state: StencilState) -> None:
     """State for writing a shape's winding numbers into the stencil (no colour)."""
     if fill_rule == "evenodd":
-        STATE.set(False, 0x01, (GL.GL_ALWAYS, 0, 0xFF), _INVERT_OPS)
+        state.set(False, 0x01, (GL.GL_ALWAYS, 0, 0xFF), _INVERT_OPS)
     else:
-        STATE.set(False, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _NONZERO_OPS)
+        state.set(False, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _NONZERO_OPS)
 
 
-def begin_fringe(fill_rule: str) -> None:
+def begin_fringe(fill_rule: str, state: StencilState) -> None:
     """State for the anti-aliasing fringe: colour only where the stencil says outside and no
     fringe of this shape has blended yet (its overlapping quads at sharp corners blend once)."""
-    STATE.set(True, FRINGE_MARK, (GL.GL_EQUAL, 0, (0x01 if fill_rule == "evenodd" else WINDING_BITS) | FRINGE_MARK),
+    state.set(True, FRINGE_MARK, (GL.GL_EQUAL, 0, (0x01 if fill_rule == "evenodd" else WINDING_BITS) | FRINGE_MARK),
               _INVERT_OPS)
 
 
-def begin_cover(fill_rule: str) -> None:
+def begin_cover(fill_rule: str, state: StencilState) -> None:
     """State for drawing colour where the stencil says inside, zeroing it (fringe marks
     included: the cover rectangle holds the whole fringe) on the way."""
-    STATE.set(True, 0xFF, (GL.GL_NOTEQUAL, 0, 0x01 if fill_rule == "evenodd" else WINDING_BITS), _ZERO_OPS)
+    state.set(True, 0xFF, (GL.GL_NOTEQUAL, 0, 0x01 if fill_rule == "evenodd" else WINDING_BITS), _ZERO_OPS)
 
 
-def begin_unclipped() -> None:
+def begin_unclipped(state: StencilState) -> None:
     """State for colour everywhere (the fur strands over a part's fill), the stencil test passing
     always; what it writes is zero, which the stencil holds everywhere between parts."""
-    STATE.set(True, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _ZERO_OPS)
+    state.set(True, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _ZERO_OPS)
 
 
 class FillPass:
     """Owns the fan and cover buffers and programs; draws stencils and solid covers."""
 
     def __init__(self, fan_program: Program, cover_program: Program, fringe_program: Program) -> None:
+        self.state = StencilState()
         self.fan_program = fan_program
         self.cover_program = cover_program
         self.fringe_program = fringe_program
@@ -127,7 +128,7 @@ class FillPass:
         """Write shapes' winding numbers into the stencil: the triangle fans (one per ring, of
         ``counts`` vertices each, consecutive from ``fan[0]``) of the fan buffer; without
         ``counts``, range ``fan`` as separate triangles."""
-        begin_stencil(fill_rule)
+        begin_stencil(fill_rule, self.state)
         self.fan_program.use()
         self.fan_vao.bind()
         if counts is None:
@@ -141,7 +142,7 @@ class FillPass:
 
     def stencil_union(self, triangles: tuple[int, int]) -> None:
         """Mark every sample under the triangles (a stroke's overlapping pieces) as inside."""
-        STATE.set(False, 0xFF, (GL.GL_ALWAYS, 1, 0xFF), (GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE))
+        self.state.set(False, 0xFF, (GL.GL_ALWAYS, 1, 0xFF), (GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE))
         self.fan_program.use()
         self.fan_vao.bind()
         GL.glDrawArrays(GL.GL_TRIANGLES, triangles[0], triangles[1])
@@ -151,7 +152,7 @@ class FillPass:
         ``strip``: a fill's fringe (one triangle strip, fringe.fill_fringes), else triangles."""
         if fringe[1] == 0:
             return
-        begin_fringe(fill_rule)
+        begin_fringe(fill_rule, self.state)
         self.fringe_program.use()
         GL.glUniform4f(self.fringe_program.location("u_color"), *(float(c) for c in color))
         self.draw_fringe(fringe, strip)
@@ -167,7 +168,7 @@ class FillPass:
 
     def cover_solid_many(self, firsts: list[int], fill_rule: str) -> None:
         """Fill the stencilled shapes with the colours of their cover quads (one draw)."""
-        begin_cover(fill_rule)
+        begin_cover(fill_rule, self.state)
         self.cover_program.use()
         self.cover_vao.bind()
         if len(firsts) == 1:

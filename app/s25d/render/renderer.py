@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import time as _time
 from dataclasses import dataclass
+from collections.abc import Callable
 from typing import Any, Iterable, Literal
 
 import numpy as np
@@ -28,7 +29,6 @@ from s25d.render.batches import Batch, grid_ranges, group_parts
 from s25d.render.camera import Camera, fit_camera
 from s25d.render.contour import SEGMENT_PX
 from s25d.render.effect_params import FIRST_EFFECT_TEXTURE_UNIT, ImageTextures, set_values, texture_units
-from s25d.render.fill_pass import STATE as STENCIL_STATE
 from s25d.render.fill_pass import FillPass, begin_cover, begin_fringe, begin_unclipped
 from s25d.render.frame import FrameGeometry, PartDraw, ShapePlan, build_frame
 from s25d.render.gl.objects import Program, Texture, check_gl
@@ -93,6 +93,10 @@ def _load_registry() -> Iterable[EffectSpec]:
     from s25d.plugin_host.manager import load_effects
 
     return load_effects().all()
+
+
+class RenderCancelled(Exception):
+    """A render stopped by its ``progress`` callback (the user pressed Cancel)."""
 
 
 class Renderer:
@@ -217,9 +221,15 @@ class Renderer:
         framebuffer: int = 0,
         time: float = 0.0,
         mode: Mode = "color",
+        progress: Callable[[int, int], bool] | None = None,
     ) -> FrameTiming:
         """Draw ``view`` as seen by ``camera`` into ``framebuffer`` (its size is the camera's);
-        ValueError for a non-finite orientation or time (they would draw garbage)."""
+        ValueError for a non-finite orientation or time (they would draw garbage).
+
+        ``progress(done, total)``, for a big export: called after each batch of parts has been
+        drawn to the end (``glFinish``), it may process UI events (the caller then makes this
+        renderer's context current again) and returns False to stop: RenderCancelled is raised,
+        the GL state given back as always."""
         if not all(np.isfinite((view.pitch, view.yaw, time))):
             raise ValueError(f"view ({view.pitch}, {view.yaw}) at time {time}: orientation and time must be finite")
         timing = FrameTiming()
@@ -259,7 +269,7 @@ class Renderer:
             GL.glViewport(0, 0, scene.width, scene.height)
             self._clear(doc, mode)
             self._begin_state()
-            timing.draw_calls = self._draw_parts(doc, frame, shadings, spheres, mode)
+            timing.draw_calls = self._draw_parts(doc, frame, shadings, spheres, mode, progress)
             self._end_state()
             if target is None:
                 pass
@@ -331,16 +341,17 @@ class Renderer:
         GL.glBindVertexArray(0)
         GL.glActiveTexture(GL.GL_TEXTURE0)
 
-    def _draw_parts(self, doc: Document, frame: FrameGeometry, shadings: list[Shading], spheres: dict, mode: Mode) -> int:
+    def _draw_parts(self, doc: Document, frame: FrameGeometry, shadings: list[Shading], spheres: dict, mode: Mode,
+                    progress: Callable[[int, int], bool] | None = None) -> int:
         calls = 0
         current_values: dict[int, str] = {}  # program id -> the material whose values it holds
         bound: dict[int, int] = {}  # texture unit -> texture id bound there this frame
         GL.glPatchParameteri(GL.GL_PATCH_VERTICES, 1)  # every grid draw; given back by SavedState
-        STENCIL_STATE.forget()  # the passes set only what changed from here on
+        self.fill.state.forget()  # the passes set only what changed from here on
         self.shaded.capture.forget()
         self._strand_uniforms: dict[int, tuple[float, int]] = {}
         batches = group_parts(frame.parts, shadings, frame.shaded) if self.batch_parts else [Batch([p]) for p in frame.parts]
-        for batch in batches:
+        for done, batch in enumerate(batches):
             part = batch.parts[0]  # a batch of several parts has no strokes (batches.joins)
             if part.fill != "none":
                 calls += self._draw_fill(doc, frame, batch, shadings, spheres, mode, current_values, bound)
@@ -349,6 +360,10 @@ class Renderer:
                 self.fill.fringe_solid(part.stroke_fringe, "nonzero", part.stroke_color)
                 self.fill.cover_solid(part.stroke_cover_first, "nonzero")
                 calls += 3
+            if progress is not None:
+                GL.glFinish()  # this batch is drawn: the step the caller shows
+                if not progress(done + 1, len(batches)):
+                    raise RenderCancelled("the render was cancelled")
         self.shaded.capture.unbind()
         self._check("shape passes")
         return calls
@@ -375,10 +390,10 @@ class Renderer:
             return 3
         ranges = grid_ranges(batch, frame.shaded)
         if mode == "normals":
-            begin_fringe(part.fill_rule)
+            begin_fringe(part.fill_rule, self.fill.state)
             self.shaded.normals_fringe_program().use()
             self.fill.draw_fringe(batch.fringe, strip=True)
-            begin_cover(part.fill_rule)
+            begin_cover(part.fill_rule, self.fill.state)
             self.shaded.normals_program().use()
             self.shaded.bind_inputs()
             return 2 + self.shaded.draw(ranges)
@@ -393,10 +408,10 @@ class Renderer:
         if bound.get(SAMPLES_UNIT) != self.shaded.samples.texture.id:
             self.shaded.samples.bind(SAMPLES_UNIT)
             bound[SAMPLES_UNIT] = self.shaded.samples.texture.id
-        begin_fringe(part.fill_rule)
+        begin_fringe(part.fill_rule, self.fill.state)
         self._use_with_values(self.shaded.shape_program(spec, fringe=True), spec, material.id, values, current_values)
         self.fill.draw_fringe(batch.fringe, strip=True)
-        begin_cover(part.fill_rule)
+        begin_cover(part.fill_rule, self.fill.state)
         self._use_with_values(self.shaded.shape_program(spec), spec, material.id, values, current_values)
         self.shaded.bind_grid()  # the samples are still bound from the fringe
         if spec.geometry_glsl:  # (alone in its batch: the fur pass follows each part's cover)
@@ -435,7 +450,7 @@ class Renderer:
             GL.glUniform1f(program.location("s25d_strand_width_px"), uniforms[0])
             GL.glUniform1i(program.location("s25d_fill_rule"), uniforms[1])
             self._strand_uniforms[program.id] = uniforms
-        begin_unclipped()
+        begin_unclipped(self.fill.state)
         self.shaded.capture.draw()
         return 1
 
@@ -499,8 +514,10 @@ def render_view_image(
     effects: Any = None,
     samples: int = 4,
     renderer: Renderer | None = None,
+    progress: Callable[[int, int], bool] | None = None,
 ) -> np.ndarray:
-    """Render an already interpolated view headless; (H, W, 4) uint8, straight alpha, top row first."""
+    """Render an already interpolated view headless; (H, W, 4) uint8, straight alpha, top row first
+    (``progress``: see ``Renderer.render``)."""
     from s25d.render.context import headless_context
 
     headless_context()
@@ -508,7 +525,7 @@ def render_view_image(
     renderer = renderer or Renderer(effects, samples=samples)
     readback = _Readback(camera.width, camera.height)
     try:
-        renderer.render(doc, view, camera, framebuffer=readback.target.id, time=time, mode=mode)
+        renderer.render(doc, view, camera, framebuffer=readback.target.id, time=time, mode=mode, progress=progress)
         return readback.read()
     finally:
         readback.release()
@@ -528,10 +545,12 @@ def render_image(
     samples: int = 4,
     effects: Any = None,
     camera: Camera | None = None,
+    progress: Callable[[int, int], bool] | None = None,
 ) -> np.ndarray:
     """Render ``doc`` at (pitch, yaw) headless, framed to fit; (H, W, 4) uint8 straight alpha.
 
-    ``effect`` renders every part with that effect's default material.
+    ``effect`` renders every part with that effect's default material; ``progress``: see
+    ``Renderer.render``.
     """
     view = view_of(doc, pitch, yaw)
     if effect is not None:
@@ -539,4 +558,4 @@ def render_image(
 
         doc, view = with_effect_everywhere(doc, view, effect)
     camera = camera or fit_camera(view, width, height)
-    return render_view_image(doc, view, camera, time=time, mode=mode, effects=effects, samples=samples)
+    return render_view_image(doc, view, camera, time=time, mode=mode, effects=effects, samples=samples, progress=progress)

@@ -2,13 +2,14 @@
 
 Renders go through the same headless renderer as the CLI (``render_image``) on a copy of
 the document. The turntable and the sprite-sheet bake run frame by frame (cell by cell)
-under a progress dialog with Cancel. A PNG or normal map is one render: the renderer cannot
-split it into tiles (screen-space effects see the final image's pixel coordinates), so a big
-one shows a busy dialog while it renders and encodes, without Cancel.
+under a progress dialog with Cancel. A PNG or normal map is one render (not tiles: screen-space
+effects see the final image's pixel coordinates), shown in steps of a batch of parts each, with
+Cancel between them; only the PNG encoding of a big image, at the end, cannot be cancelled.
 """
 from __future__ import annotations
 
 import copy
+import os
 import re
 from pathlib import Path
 
@@ -118,24 +119,44 @@ class ExportActions:
             if size is None:
                 return False
             self.export_png(Path(path), size, mode)
+        except Cancelled:
+            self.window.statusBar().showMessage("Export cancelled: nothing written", 5000)
+            return False
         except S25DError as error:
             self._fail(error)
             return False
         return True
 
     def export_png(self, path: Path, size: tuple[int, int], mode: str = "color") -> None:
-        """Render the model at the current orientation into a PNG of ``size``."""
+        """Render the model at the current orientation into a PNG of ``size``, under a progress
+        dialog (a step per batch of parts) whose Cancel stops it: Cancelled, nothing written. The
+        file is written beside the old one and moved over it, so a failure leaves the old one."""
         from PIL import Image
 
-        from s25d.render.renderer import render_image
+        from s25d.render.renderer import RenderCancelled, render_image
 
         what = "normal map" if mode == "normals" else "image"
+        doc = copy.deepcopy(self.editor.doc)
+        pitch, yaw = self.editor.pitch, self.editor.yaw
+
+        def work(progress):  # noqa: ANN001, ANN202 - long_work.ProgressFn
+            try:
+                return render_image(doc, pitch, yaw, size[0], size[1], mode=mode, progress=progress)
+            except RenderCancelled:
+                return None
+
+        image = run_with_progress(self.window, f"Rendering the {size[0]}×{size[1]} {what}…", work)
+        if image is None:
+            raise Cancelled("export")
+        self._busy(f"Writing {path.name}…", size)
+        partial = path.with_name(f".{path.name}.partial")
         try:
-            self._busy(f"Rendering the {size[0]}×{size[1]} {what}…", size)
-            image = render_image(copy.deepcopy(self.editor.doc), self.editor.pitch, self.editor.yaw, size[0], size[1], mode=mode)
-            self._busy(f"Writing {path.name}…", size)
-            Image.fromarray(image, "RGBA").save(path)
+            Image.fromarray(image, "RGBA").save(partial, format="PNG")
+            os.replace(partial, path)
+        except OSError as error:
+            raise S25DError(f"{path}: cannot write: {error.strerror or error}") from None
         finally:
+            partial.unlink(missing_ok=True)
             if self.busy is not None:
                 self.busy.reset()
                 self.busy.deleteLater()
@@ -143,7 +164,7 @@ class ExportActions:
         self.window.statusBar().showMessage(f"Exported {path}", 5000)
 
     def _busy(self, text: str, size: tuple[int, int]) -> None:
-        """Show (or relabel) the busy dialog of a big single render, and paint it before blocking."""
+        """Show (or relabel) the busy dialog while a big image is encoded, and paint it before blocking."""
         if size[0] * size[1] < BUSY_DIALOG_PIXELS:
             return
         if self.busy is None:
