@@ -179,3 +179,42 @@ def test_moving_several_parts_is_one_step(qtbot, window):
     window.undo_action.trigger()
     for pid in (first, second):
         np.testing.assert_allclose(anchors(window, pid), before[pid])
+
+
+def test_a_key_view_made_from_an_in_between_holds_smooth_curves_close_to_it(qtbot, window):
+    """The parts of a key view added between key views are smooth curves with few anchors
+    (handles in line through every anchor), within 1% of each part's size of the outline the
+    model showed there, not polygons of straight segments."""
+    from pathlib import Path
+
+    from s25d.model.geometry import flatten_path
+    from s25d.model.interpolate import interpolate_view
+    from s25d.ui.editor_state import MAX_POINTS_FROM_INTERPOLATION
+
+    assert window.files.open(Path(__file__).resolve().parents[2] / "samples" / "bunny.s25d")
+    editor = window.editor
+    editor.set_orientation(12.0, 33.0)
+    shapes = {shape.part_id: shape for shape in interpolate_view(editor.doc, 12.0, 33.0).shapes}
+    view_id, commands = editor.key_view_commands()
+    editor.push(__import__("s25d.commands.operations", fromlist=["Compound"]).Compound(commands, label="Add key view"))
+    checked = 0
+    for part in editor.doc.parts:
+        view = part.views.get(view_id)
+        if view is None or part.id not in shapes:
+            continue
+        for path, outline in zip(view.paths, shapes[part.id].paths):
+            anchors = len(path.points) // 3
+            assert 8 <= anchors <= MAX_POINTS_FROM_INTERPOLATION
+            handles_in = path.points[2::3]
+            handles_out = path.points[1::3]
+            points = path.points[0::3]
+            before = points - np.roll(handles_in, 1, axis=0)
+            after = handles_out - points
+            cross = before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0]
+            assert np.all(np.abs(cross) <= 1e-9 * (np.hypot(*before.T) * np.hypot(*after.T) + 1e-12)), "smooth joins"
+            curve = flatten_path(path, 16)
+            size = float(np.max(outline.max(axis=0) - outline.min(axis=0)))
+            gap = np.sqrt(((outline[:, None, :] - curve[None, :, :]) ** 2).sum(axis=2)).min(axis=1).max()
+            assert gap <= 0.0101 * size
+            checked += 1
+    assert checked >= 17

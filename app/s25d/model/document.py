@@ -75,6 +75,33 @@ class BezierPath:
         )
 
     @staticmethod
+    def smooth_through(points: Any, closed: bool = True) -> "BezierPath":
+        """A smooth path through ``points``: cubic segments with Catmull-Rom tangents (each
+        anchor's handles along the line from its previous to its next point, a sixth of that
+        line long), so neighbouring segments join with the same tangent; the ends of an open
+        path take their one-sided neighbour."""
+        p = _points(points)
+        n = len(p)
+        if n < 3:
+            return BezierPath.from_polyline(p, closed)
+        if closed:
+            previous, following = np.roll(p, 1, axis=0), np.roll(p, -1, axis=0)
+        else:
+            previous = np.vstack([p[:1], p[:-1]])
+            following = np.vstack([p[1:], p[-1:]])
+        tangent = (following - previous) / 6.0
+        if not closed:
+            tangent[0] = (p[1] - p[0]) / 3.0
+            tangent[-1] = (p[-1] - p[-2]) / 3.0
+        starts = p if closed else p[:-1]
+        out_handles = (p + tangent) if closed else (p + tangent)[:-1]
+        in_handles = np.roll(p - tangent, -1, axis=0) if closed else (p - tangent)[1:]
+        ctrl = np.stack([starts, out_handles, in_handles], axis=1).reshape(-1, 2)
+        if not closed:
+            ctrl = np.vstack([ctrl, p[-1:]])
+        return BezierPath(ctrl, closed)
+
+    @staticmethod
     def from_polyline(points: Any, closed: bool = True) -> "BezierPath":
         """A path whose segments are straight lines through ``points``."""
         p = _points(points)

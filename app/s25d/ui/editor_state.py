@@ -194,11 +194,7 @@ class Editor(QObject):
         commands: list[Command] = [InsertItem(("key_views",), view, label="Add key view")]
         for shape in self._shapes_here():
             part = self.doc.part(shape.part_id)
-            paths = [
-                BezierPath.from_polyline(_thin(poly), closed)
-                for poly, closed in zip(shape.paths, shape.closed)
-                if len(poly) >= 2
-            ]
+            paths = [smooth_path(poly, closed) for poly, closed in zip(shape.paths, shape.closed) if len(poly) >= 2]
             part_view = PartView(paths, fill=shape.fill, material=None, depth=shape.depth)
             if part.kind == "fill" and not paths:
                 continue
@@ -222,7 +218,39 @@ class Editor(QObject):
         return interpolate_view(self.doc, self.pitch, self.yaw).shapes
 
 
-def _thin(polyline):  # noqa: ANN001, ANN202 - numpy in, numpy out
-    step = max(1, len(polyline) // MAX_POINTS_FROM_INTERPOLATION)
-    return polyline[::step]
+def smooth_path(polyline: np.ndarray, closed: bool) -> BezierPath:
+    """A key view's path drawn from an interpolated outline: the fewest anchors (from 8 up to
+    MAX_POINTS_FROM_INTERPOLATION) whose smooth Catmull-Rom curve (``BezierPath.smooth_through``)
+    stays within 1% of the outline's size of every outline point, so an artist gets a curve with
+    few points and smooth tangents to edit, not a polygon. The anchors are spread evenly in arc
+    length and turning together, so tips and tight bends get more of them than straight runs."""
+    from s25d.model.geometry import flatten_path
 
+    poly = np.asarray(polyline, dtype=np.float64)
+    if len(poly) <= 8:
+        return BezierPath.from_polyline(poly, closed)
+    size = float(np.max(poly.max(axis=0) - poly.min(axis=0))) or 1.0
+    tolerance = 0.01 * size
+    ring = np.vstack([poly, poly[:1]]) if closed else poly
+    edges = np.diff(ring, axis=0)
+    lengths = np.hypot(edges[:, 0], edges[:, 1])
+    heading = np.arctan2(edges[:, 1], edges[:, 0])
+    turns = np.abs(np.angle(np.exp(1j * np.diff(np.concatenate([heading, heading[:1]]) if closed else heading))))
+    if not closed:
+        turns = np.concatenate([turns, [0.0]])
+    weight = lengths / max(lengths.sum(), 1e-12) + turns / max(turns.sum(), 1e-12)
+    budget = np.concatenate([[0.0], np.cumsum(weight)])[: len(poly)]  # at each point, from the first
+    total = budget[-1] + (weight[-1] if closed else 0.0)
+    path = None
+    for count in (8, 12, 16, 24, 32, MAX_POINTS_FROM_INTERPOLATION):
+        count = min(count, len(poly))
+        marks = np.linspace(0.0, total, count, endpoint=not closed)
+        index = np.unique(np.minimum(np.searchsorted(budget, marks), len(poly) - 1))
+        path = BezierPath.smooth_through(poly[index], closed)
+        curve = flatten_path(path, 16)
+        # the largest distance from an outline point to the curve (as a dense polyline)
+        delta = poly[:, None, :] - curve[None, :, :]
+        if float(np.sqrt((delta ** 2).sum(axis=2)).min(axis=1).max()) <= tolerance:
+            break
+    assert path is not None
+    return path
