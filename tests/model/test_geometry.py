@@ -79,3 +79,23 @@ def test_angle_table_follows_polar_angle_either_way_round():
     assert np.arctan2(quarter[1], quarter[0]) == pytest.approx(np.pi / 2, abs=0.02)
     _, turn_cw = angle_table(ccw[::-1].copy(), np.zeros(2), 8)
     assert turn_cw == -1.0
+
+
+def test_smooth_through_passes_through_its_points_with_matching_tangents():
+    import numpy as np
+
+    from s25d.model.document import BezierPath
+
+    t = np.linspace(0.0, 2.0 * np.pi, 10, endpoint=False)
+    points = np.column_stack([3.0 * np.cos(t), np.sin(t)])
+    for closed in (True, False):
+        path = BezierPath.smooth_through(points, closed)
+        assert np.allclose(path.points[0::3][: len(points)], points)
+        assert len(path.segments()) == (len(points) if closed else len(points) - 1)
+        anchors = path.points[0::3]
+        inner = range(len(points)) if closed else range(1, len(points) - 1)
+        for i in inner:
+            before = anchors[i] - path.points[3 * i - 1]
+            after = path.points[3 * i + 1] - anchors[i]
+            assert abs(before[0] * after[1] - before[1] * after[0]) < 1e-12
+            assert np.dot(before, after) > 0
