@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from effect_harness import draw_effect
-from s25d.cli.effects import renderer_glsl_check
+from s25d.render.shaded_pass import renderer_glsl_check
 from s25d.io.archive import load_document
 from s25d.plugin_host.manager import load_effects
 from s25d.render.renderer import render_image

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pytest
 
-from s25d.cli.effects import renderer_glsl_check
+from s25d.render.shaded_pass import renderer_glsl_check
 from s25d.cli.main import main
 from s25d.plugin_host.manager import load_effects
 

@@ -73,31 +73,12 @@ def effect_text(spec: EffectSpec) -> str:
     return "\n".join(lines)
 
 
-def renderer_glsl_check(spec: EffectSpec) -> None:
-    """Compile ``spec`` in the renderer's real programs (sphere, shape, geometry), then free them.
-
-    Needs a current GL 4.2 core context; raises ShaderCompileError naming the file and line.
-    It is the ``glsl_check`` of ``load_effects`` for callers that have a context.
-    """
-    from s25d.render.programs import ProgramCache
-    from s25d.render.shaded_pass import ShadedPass
-
-    programs = ProgramCache()
-    shaded = ShadedPass(programs)
-    try:
-        shaded.sphere_program(spec)
-        shaded.shape_program(spec)
-        if spec.geometry_glsl:
-            shaded.fur_program(spec)
-    finally:
-        shaded.release()
-        programs.release()
-
-
 def run(args: argparse.Namespace) -> int:
     check = None
     if args.check:
         from s25d.render.context import headless_context
+
+        from s25d.render.shaded_pass import renderer_glsl_check
 
         headless_context()
         check = renderer_glsl_check

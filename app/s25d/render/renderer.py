@@ -190,14 +190,14 @@ class Renderer:
         for shape in view.shapes:
             shading = resolver.resolve(shape)
             if mode == "color" and shading.shaded and id(shading.effect) not in compiles:
-                compiles[id(shading.effect)] = self._effect_compiles(shading.effect)
+                compiles[id(shading.effect)] = self.effect_compiles(shading.effect)
             if mode == "color" and shading.shaded and not compiles[id(shading.effect)]:
                 shading = Shading(shading.material, None, {}, tuple(shading.material.fallback))
             plans.append(ShapePlan(mode == "normals" or shading.shaded, shading.color))
             shadings.append(shading)
         return plans, shadings
 
-    def _effect_compiles(self, spec: EffectSpec) -> bool:
+    def effect_compiles(self, spec: EffectSpec) -> bool:
         """Build an effect's programs on first use; one that fails is drawn with fallback colours
         from then on and its error (file and line) is kept in ``effect_errors``."""
         if spec.id in self.effect_errors:

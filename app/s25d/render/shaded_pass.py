@@ -210,3 +210,23 @@ class ShadedPass:
         self.vao.release()
         self.patch_buffer.release()
         self.samples.release()
+
+
+def renderer_glsl_check(spec: EffectSpec) -> None:
+    """Compile ``spec`` in the renderer's real programs (sphere, shape, fringe, geometry), then
+    free them.
+
+    Needs a current GL 4.2 core context; raises ShaderCompileError naming the file and line.
+    It is the ``glsl_check`` of ``plugin_host.load_effects`` for callers that have a context.
+    """
+    programs = ProgramCache()
+    shaded = ShadedPass(programs)
+    try:
+        shaded.sphere_program(spec)
+        shaded.shape_program(spec)
+        shaded.shape_program(spec, fringe=True)
+        if spec.geometry_glsl:
+            shaded.fur_program(spec)
+    finally:
+        shaded.release()
+        programs.release()

@@ -45,7 +45,7 @@ def compile_all(viewport: "Viewport") -> None:
     viewport.makeCurrent()
     try:
         for spec in viewport.effects.all():
-            renderer._effect_compiles(spec)  # noqa: SLF001 - the renderer's own first-use build, errors kept
+            renderer.effect_compiles(spec)  # the renderer's own first-use build; errors kept in effect_errors
     finally:
         viewport.doneCurrent()
     viewport.update()
