@@ -1,8 +1,8 @@
 """The offscreen framebuffer the benchmark hands the renderer, as the editor's viewport would.
 
-A single-sampled RGBA8 + depth/stencil framebuffer standing in for the window: the
-renderer draws into its own multisampled target and resolves into this one at the end of
-``render``, as it does into a QOpenGLWidget's framebuffer.
+A single-sampled RGBA8 + depth/stencil framebuffer standing in for the editor's window surface:
+it has a stencil buffer, so the renderer draws straight into it (no scene target, no copy), as it
+does into the editor's single-sampled QOpenGLWindow.
 """
 from __future__ import annotations
 
