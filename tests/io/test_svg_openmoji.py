@@ -36,6 +36,7 @@ def test_openmoji_sample_round_trips(path):
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1800)  # 4,500 files at about 0.1 s each: longer than the suite's 300 s cap
 def test_every_openmoji_file_round_trips():
     failures = []
     for path in ALL_FILES:
