@@ -119,6 +119,21 @@ def constraint_points(constraint: ConstraintAt, camera: Camera, step_px: float =
     return np.hstack([pts, normal])
 
 
+def closed_pixel_rings(shapes: list[ShapeAt], camera: Camera, fills_only: bool = False) -> tuple[Rings, np.ndarray]:
+    """Every closed path of three or more points of ``shapes`` (of fill shapes only, with
+    ``fills_only``) in window pixels, as one Rings, and the index of each ring's shape."""
+    paths, owners = [], []
+    for index, shape in enumerate(shapes):
+        if fills_only and shape.kind != "fill":
+            continue
+        for path, closed in zip(shape.paths, shape.closed):
+            if closed and len(path) >= 3:
+                paths.append(path)
+                owners.append(index)
+    raw = Rings.of(paths)
+    return Rings(camera.to_pixels(raw.points), raw.starts, raw.lengths), np.array(owners, dtype=np.int64)
+
+
 def contour_samples(
     shape: ShapeAt,
     camera: Camera,
@@ -145,18 +160,7 @@ def contour_samples_many(
     ``pixels``: the shapes' closed rings of three or more points already in window pixels,
     with the shape (index into ``shapes``) of each ring, when the caller has them."""
     flips = flips if flips is not None else [None] * len(shapes)
-    if pixels is None:
-        paths, owners = [], []
-        for k, shape in enumerate(shapes):
-            for path, closed in zip(shape.paths, shape.closed):
-                if closed and len(path) >= 3:
-                    paths.append(path)
-                    owners.append(k)
-        raw = Rings.of(paths)
-        px = Rings(camera.to_pixels(raw.points), raw.starts, raw.lengths)
-        owner = np.array(owners, dtype=np.int64)
-    else:
-        px, owner = pixels
+    px, owner = pixels if pixels is not None else closed_pixel_rings(shapes, camera)
     edges = px.edge_lengths()
     counts = segment_counts(np.bincount(px.ring_of(), weights=edges, minlength=len(px.lengths)), segment_px)
     rings = px.resampled(counts, edges)

@@ -13,7 +13,7 @@ import numpy as np
 
 from s25d.model.view import ShapeAt, ViewAt
 from s25d.render.camera import Camera
-from s25d.render.contour import CONSTRAINT_STEP_PX, SEGMENT_PX, contour_samples_many, inward_right_sides
+from s25d.render.contour import CONSTRAINT_STEP_PX, SEGMENT_PX, closed_pixel_rings, contour_samples_many, inward_right_sides
 from s25d.render.grid import ShadedParts, pack_parts
 from s25d.render.host_block import GridSettings
 from s25d.model.document import Stroke
@@ -230,17 +230,9 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     shape's first such ring, so they stay inside its bounding rectangle; front faces add one to the
     winding count and back faces subtract one, so any anchor gives the right winding numbers."""
     count = len(view.shapes)
-    owners, paths = [], []
-    for index, shape in enumerate(view.shapes):
-        if shape.kind == "fill":
-            for path, closed in zip(shape.paths, shape.closed):
-                if closed and len(path) >= 3:
-                    owners.append(index)
-                    paths.append(path)
-    model = Rings.of(paths)
-    pixels = Rings(camera.to_pixels(model.points), model.starts, model.lengths)
+    pixels, owner = closed_pixel_rings(view.shapes, camera, fills_only=True)
+    owners = owner.tolist()
     thin = decimated_rings(pixels, step_px)
-    owner = np.array(owners, dtype=np.int64)
     per_ring = thin.split(thin.points)
     rings: list[list[np.ndarray]] = [[] for _ in range(count)]
     for index, ring in zip(owners, per_ring):

@@ -271,12 +271,11 @@ class Renderer:
             self._begin_state()
             timing.draw_calls = self._draw_parts(doc, frame, shadings, spheres, mode, progress)
             self._end_state()
-            if target is None:
-                pass
-            elif isinstance(target, MultisampleTarget) or (k == 1 and not is_multisampled(framebuffer)):
-                blit_into(target, framebuffer)  # on llvmpipe a blit costs ~0.2 ms, the drawing pass ~15
-            else:
-                self.downsampler.resolve(target, k, framebuffer)
+            if target is not None:  # drawn into our own target: copy (resolve, shrink) it out
+                if isinstance(target, MultisampleTarget) or (k == 1 and not is_multisampled(framebuffer)):
+                    blit_into(target, framebuffer)  # on llvmpipe a blit costs ~0.2 ms, the drawing pass ~15
+                else:
+                    self.downsampler.resolve(target, k, framebuffer)
             timing.draw_ms = (_time.perf_counter() - start) * 1e3
         finally:
             saved.restore(framebuffer, texture_units_used(shadings))
