@@ -41,3 +41,20 @@ def artifacts(request) -> Path:
     folder = ARTIFACTS / request.node.name
     folder.mkdir(parents=True, exist_ok=True)
     return folder
+
+
+@pytest.fixture(scope="module")
+def bunny():
+    """The bunny sample, loaded once per test module (tests copy it before changing it)."""
+    from s25d.io.archive import load_document
+    from s25d.resources import sample
+
+    return load_document(sample("bunny.s25d"))
+
+
+@pytest.fixture(scope="module")
+def effects():
+    """The built-in effects (third-party plugins off), loaded once per test module."""
+    from s25d.plugin_host.manager import load_effects
+
+    return load_effects(disable="third-party")

@@ -10,22 +10,10 @@ import pytest
 from s25d.io.archive import load_document
 from s25d.model.document import Material
 from s25d.model.interpolate import interpolate_view
-from s25d.plugin_host.manager import load_effects
 from s25d.render.renderer import Renderer, fit_camera, render_image, render_view_image
-from s25d.resources import sample
 
 pytestmark = pytest.mark.gl
 SIZE = (120, 150)
-
-
-@pytest.fixture(scope="module")
-def bunny():
-    return load_document(sample("bunny.s25d"))
-
-
-@pytest.fixture(scope="module")
-def effects():
-    return load_effects(disable="third-party")
 
 
 def coverage(image: np.ndarray) -> np.ndarray:

@@ -8,27 +8,14 @@ import numpy as np
 import pytest
 
 from s25d.bench import scenarios
-from s25d.io.archive import load_document
 from s25d.model.document import Material
 from s25d.model.interpolate import interpolate_view
-from s25d.plugin_host.manager import load_effects
 from s25d.render.batches import APART_PX, group_parts
 from s25d.render.frame import build_frame
 from s25d.render.renderer import Renderer, fit_camera, render_view_image
-from s25d.resources import sample
 
 pytestmark = pytest.mark.gl
 ORIENTATIONS = [(0.0, 0.0), (15.0, 35.0), (-20.0, 140.0), (40.0, -100.0)]
-
-
-@pytest.fixture(scope="module")
-def bunny():
-    return load_document(sample("bunny.s25d"))
-
-
-@pytest.fixture(scope="module")
-def effects():
-    return load_effects(disable="third-party")
 
 
 def _both(doc, effects, pitch, yaw, mode="color"):
