@@ -61,7 +61,7 @@ def test_only_parts_whose_rectangles_are_apart_share_a_batch(gl, bunny, effects)
             camera = renderer.scene_camera(fit_camera(view, 640, 800))
             plans, shadings = renderer.plan(doc, view, "color")
             frame = build_frame(view, camera, plans, renderer.grid, renderer.segment_px)
-            batches = group_parts(frame.parts, shadings, frame.shaded)
+            batches = group_parts(frame.parts, shadings)
             assert [p for b in batches for p in b.parts] == frame.parts, "drawing order kept"
             assert len(batches) < len(frame.parts)
             for batch in batches:
@@ -85,6 +85,6 @@ def test_fur_parts_are_drawn_one_by_one(gl, bunny, effects):
         camera = renderer.scene_camera(fit_camera(view, 320, 400))
         plans, shadings = renderer.plan(doc, view, "color")
         frame = build_frame(view, camera, plans, renderer.grid, renderer.segment_px)
-        assert all(len(batch.parts) == 1 for batch in group_parts(frame.parts, shadings, frame.shaded))
+        assert all(len(batch.parts) == 1 for batch in group_parts(frame.parts, shadings))
     finally:
         renderer.release()

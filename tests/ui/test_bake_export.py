@@ -147,3 +147,26 @@ def test_a_cancelled_png_export_writes_nothing_and_keeps_the_old_file(qtbot, win
     monkeypatch.setattr(long_work, "QProgressDialog", QProgressDialog)
     window.exports.export_png(target, (40, 30))  # the renderer and its context work on after a cancel
     assert Image.open(target).size == (40, 30)
+
+
+def test_the_png_and_turntable_dialogs_ask_file_and_size_and_report_a_cancel(qtbot, window, tmp_path, monkeypatch):
+    from PyQt6.QtWidgets import QFileDialog, QInputDialog
+
+    assert window.files.open(ROOT / "samples" / "bunny.s25d")
+    target = tmp_path / "dialog.png"
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", staticmethod(lambda *a, **k: (str(target), "")))
+    monkeypatch.setattr(QInputDialog, "getText", staticmethod(lambda *a, **k: ("64x48", True)))
+    assert window.exports.export_png_dialog("color") is True
+    assert Image.open(target).size == (64, 48)
+
+    class CancelAtOnce(QProgressDialog):
+        def setValue(self, value: int) -> None:  # noqa: N802
+            super().setValue(value)
+            if value >= 1:
+                self.cancel()
+
+    monkeypatch.setattr(long_work, "QProgressDialog", CancelAtOnce)
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", staticmethod(lambda *a, **k: (str(tmp_path / "spin.gif"), "")))
+    assert window.exports.export_turntable_dialog() is False
+    assert window.statusBar().currentMessage() == "Turntable cancelled"
+    assert not (tmp_path / "spin.gif").exists()

@@ -51,7 +51,7 @@ def _follows(first: tuple[int, int], second: tuple[int, int]) -> bool:
     return first[0] + first[1] == second[0]
 
 
-def joins(batch: Batch, part: PartDraw, shadings: list[Shading], shaded: ShadedParts, margin: float = APART_PX) -> bool:
+def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float = APART_PX) -> bool:
     """Whether ``part`` (next in drawing order) can be drawn with ``batch``."""
     head, last = batch.parts[0], batch.parts[-1]
     if part.fill != head.fill or part.fill == "none" or part.fill_rule != head.fill_rule or head.stroke_cover_first >= 0:
@@ -71,12 +71,11 @@ def joins(batch: Batch, part: PartDraw, shadings: list[Shading], shaded: ShadedP
     return all(_apart(part.rect_px, other.rect_px, margin) for other in batch.parts)
 
 
-def group_parts(parts: list[PartDraw], shadings: list[Shading], shaded: ShadedParts,
-                margin: float = APART_PX) -> list[Batch]:
+def group_parts(parts: list[PartDraw], shadings: list[Shading], margin: float = APART_PX) -> list[Batch]:
     """The frame's parts in drawing order, as batches of consecutive parts (most of one part)."""
     batches: list[Batch] = []
     for part in parts:
-        if batches and joins(batches[-1], part, shadings, shaded, margin):
+        if batches and joins(batches[-1], part, shadings, margin):
             batches[-1].parts.append(part)
         else:
             batches.append(Batch([part]))

@@ -349,7 +349,7 @@ class Renderer:
         self.fill.state.forget()  # the passes set only what changed from here on
         self.shaded.capture.forget()
         self._strand_uniforms: dict[int, tuple[float, int]] = {}
-        batches = group_parts(frame.parts, shadings, frame.shaded) if self.batch_parts else [Batch([p]) for p in frame.parts]
+        batches = group_parts(frame.parts, shadings) if self.batch_parts else [Batch([p]) for p in frame.parts]
         for done, batch in enumerate(batches):
             part = batch.parts[0]  # a batch of several parts has no strokes (batches.joins)
             if part.fill != "none":

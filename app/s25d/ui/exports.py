@@ -109,23 +109,29 @@ class ExportActions:
         self.last_size = text
         return size
 
-    def export_png_dialog(self, mode: str) -> bool:
-        title = "Export normal map" if mode == "normals" else "Export PNG"
-        path, _ = QFileDialog.getSaveFileName(self.window, title, "", "PNG images (*.png)")
+    def _sized_export_dialog(self, title: str, filters: str, cancelled: str, export) -> bool:  # noqa: ANN001
+        """Ask for a file and an image size, then run ``export(path, size)``; Cancel and errors
+        end in the status bar and a one-line message, nothing raised to the caller."""
+        path, _ = QFileDialog.getSaveFileName(self.window, title, "", filters)
         if not path:
             return False
         try:
             size = self._ask_size()
             if size is None:
                 return False
-            self.export_png(Path(path), size, mode)
+            export(Path(path), size)
         except Cancelled:
-            self.window.statusBar().showMessage("Export cancelled: nothing written", 5000)
+            self.window.statusBar().showMessage(cancelled, 5000)
             return False
         except S25DError as error:
             self._fail(error)
             return False
         return True
+
+    def export_png_dialog(self, mode: str) -> bool:
+        title = "Export normal map" if mode == "normals" else "Export PNG"
+        return self._sized_export_dialog(title, "PNG images (*.png)", "Export cancelled: nothing written",
+                                         lambda path, size: self.export_png(path, size, mode))
 
     def export_png(self, path: Path, size: tuple[int, int], mode: str = "color") -> None:
         """Render the model at the current orientation into a PNG of ``size``, under a progress
@@ -187,21 +193,8 @@ class ExportActions:
         return True
 
     def export_turntable_dialog(self) -> bool:
-        path, _ = QFileDialog.getSaveFileName(self.window, "Export turntable", "", "Animations (*.gif *.png *.apng)")
-        if not path:
-            return False
-        try:
-            size = self._ask_size()
-            if size is None:
-                return False
-            self.export_turntable(Path(path), size)
-        except Cancelled:
-            self.window.statusBar().showMessage("Turntable cancelled", 5000)
-            return False
-        except S25DError as error:
-            self._fail(error)
-            return False
-        return True
+        return self._sized_export_dialog("Export turntable", "Animations (*.gif *.png *.apng)", "Turntable cancelled",
+                                         self.export_turntable)
 
     def export_turntable(self, path: Path, size: tuple[int, int], frames: int = 72) -> None:
         """Write the model turning once at the current pitch; Cancel stops it."""
