@@ -145,7 +145,8 @@ def half_extents(shapes: list[ShapeAt]) -> np.ndarray:
 
 def shaded_half_extents(shapes: list[ShapeAt], indices: list[int], outlines: "FillOutlines", camera: Camera) -> list[float]:
     """``half_extents`` of the shaded shapes (model units) from the bounds their stencil rings
-    already have (a vertex-thinned subset of their points: within a fraction of a pixel), except
+    already have (a vertex-thinned subset of their points, which keeps the extremes to within the
+    thinning's chord error), except
     for a shape with an open path, which the rings leave out."""
     half_px = outlines.half_px
     if half_px is None or any(not all(shape.closed) for shape in shapes):
@@ -209,8 +210,8 @@ class FillOutlines:
     def shaded_rings(self, shaded_of_shape: np.ndarray) -> tuple[Rings, np.ndarray] | None:
         """The stencil rings of the shapes with ``shaded_of_shape[shape] >= 0``, and each ring's
         shaded index (contour.contour_samples_many's ``pixels``): the contour normals are
-        sampled along the very outline that is drawn (within a fraction of a pixel of the
-        unthinned one, and a third of its points to resample)."""
+        sampled along the very outline that is drawn (at most r (1 - cos 4°) from the unthinned
+        one: 0.7 px at a 300 px radius; and a third of its points to resample)."""
         src = self.thin
         if src is None or self.ring_owner is None:
             return None
@@ -274,9 +275,9 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     block = np.where(usable_ring, thin.lengths + 2, 0)
     block_start = np.cumsum(block) - block
     source = np.empty(int(block.sum()), dtype=np.int64)
-    in_usable = usable_ring[ring_of]
-    point_ring = ring_of[in_usable]
-    source[block_start[point_ring] + 1 + np.flatnonzero(in_usable) - thin.starts[point_ring]] = np.flatnonzero(in_usable)
+    usable_points = np.flatnonzero(usable_ring[ring_of])
+    point_ring = ring_of[usable_points]
+    source[block_start[point_ring] + 1 + usable_points - thin.starts[point_ring]] = usable_points
     used = np.flatnonzero(usable_ring)
     source[block_start[used]] = first_usable[owner[used]]
     source[block_start[used] + thin.lengths[used] + 1] = thin.starts[used]
