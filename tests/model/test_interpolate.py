@@ -162,6 +162,35 @@ def test_edits_through_commands_are_seen_and_undone():
     np.testing.assert_allclose(interpolate_view(doc, 10, 20).shapes[0].paths[0], before)
 
 
+def test_a_command_applied_without_a_history_is_seen_too():
+    doc = ellipsoid_doc(three_views(), [("a", (0, 0, 0), (2, 2, 2))])
+    before = interpolate_view(doc, 10, 20).shapes[0].paths[0].copy()
+    command = SetValue(("parts", "a", "views", "front", "paths"), [ellipse_path(0, 0, 6, 2)])
+    command.apply(doc)
+    assert np.abs(interpolate_view(doc, 10, 20).shapes[0].paths[0] - before).max() > 0.5
+    command.revert(doc)
+    np.testing.assert_allclose(interpolate_view(doc, 10, 20).shapes[0].paths[0], before)
+
+
+def test_steady_frames_skip_the_full_fingerprint(monkeypatch):
+    import s25d.model.interpolate as interpolate_module
+
+    doc = ellipsoid_doc(three_views(), [("a", (0, 0, 0), (2, 2, 2)), ("b", (1, 1, 0), (1, 1, 1))])
+    interpolator = Interpolator(doc)
+    interpolator.view_at(0, 0)
+    taken = []
+    real = interpolate_module.document_signature
+    monkeypatch.setattr(interpolate_module, "document_signature", lambda d: taken.append(1) or real(d))
+    for yaw in range(0, 90, 10):
+        interpolator.view_at(5, yaw)
+    assert taken == []  # nothing was edited: only the shallow check ran
+    SetValue(("parts", "a", "views", "front", "fill"), (1.0, 0.0, 0.0, 1.0)).apply(doc)
+    assert _shape(interpolator.view_at(0, 0), "a").fill == pytest.approx((1.0, 0.0, 0.0, 1.0))
+    assert taken == [1]  # the edit was noticed by one full check
+    del doc.parts[1]  # a part removed by hand, no command: the shallow check sees it
+    assert [s.part_id for s in interpolator.view_at(0, 0).shapes] == ["a"]
+
+
 def test_invalidate_after_editing_arrays_in_place():
     doc = ellipsoid_doc(three_views(), [("a", (0, 0, 0), (2, 2, 2))])
     before = interpolate_view(doc, 0, 0).shapes[0].bounds()

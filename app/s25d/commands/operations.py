@@ -15,10 +15,11 @@ e.g. ``("parts", "ear-left", "views", "front", "fill")``.
 from __future__ import annotations
 
 import copy
+import functools
 from dataclasses import dataclass, field
 from typing import Any, Hashable
 
-from s25d.model.document import Document
+from s25d.model.document import Document, note_edit
 
 Path = tuple[Any, ...]
 
@@ -61,11 +62,34 @@ def _index_of(items: list, item_id: Any) -> int:
     raise KeyError(item_id)
 
 
+def _noting_edits(method: Any) -> Any:
+    """``apply``/``revert`` that records the edit afterwards (model.document.note_edit), so
+    that cached interpolations look for what changed before they draw again."""
+
+    @functools.wraps(method)
+    def run(self: "Command", doc: Document) -> None:
+        try:
+            method(self, doc)
+        finally:
+            note_edit()
+
+    run.notes_edits = True  # type: ignore[attr-defined]
+    return run
+
+
 class Command:
-    """Base of all operations."""
+    """Base of all operations; every subclass's ``apply`` and ``revert`` record the edit
+    (``model.document.note_edit``) when they return."""
 
     label: str = ""
     merge_key: Hashable | None = None
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        for name in ("apply", "revert"):
+            method = cls.__dict__.get(name)
+            if method is not None and not getattr(method, "notes_edits", False):
+                setattr(cls, name, _noting_edits(method))
 
     def apply(self, doc: Document) -> None:
         raise NotImplementedError

@@ -28,6 +28,20 @@ ConstraintKind = Literal["crease", "ridge"]
 LightSpace = Literal["view", "model"]
 
 
+_EDITS = [0]
+
+
+def note_edit() -> None:
+    """Record that some document was edited (every command does, after apply and revert): the
+    interpolator then checks the documents it caches for what changed before its next frame."""
+    _EDITS[0] += 1
+
+
+def edit_count() -> int:
+    """How many edits ``note_edit`` has recorded in this process."""
+    return _EDITS[0]
+
+
 def _points(value: Any) -> np.ndarray:
     array = np.asarray(value, dtype=np.float64)
     if array.size == 0:

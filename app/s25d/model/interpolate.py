@@ -26,9 +26,9 @@ from typing import Any
 import numpy as np
 
 from s25d.model.anchors import pole_roll, view_rotation
-from s25d.model.document import Document
+from s25d.model.document import Document, edit_count
 from s25d.model.pole_alignment import lookup, start_fractions
-from s25d.model.prepared import PartCache, PoleTracks, PreparedModel, document_signature, prepare
+from s25d.model.prepared import PartCache, PoleTracks, PreparedModel, document_signature, prepare, views_signature
 from s25d.model.view import ConstraintAt, ShapeAt, ViewAt
 from s25d.model.view_weights import ViewWeights, wrap_yaw
 
@@ -40,14 +40,17 @@ DEPTH_TOLERANCE = 1e-7
 class Interpolator:
     """Interpolates one document; caches its preprocessing until the document changes.
 
-    ``view_at`` notices edits made through commands (they replace objects) by a cheap
-    fingerprint and redoes only the parts that changed; call ``invalidate()`` after
-    changing arrays in place.
+    ``view_at`` notices edits made through commands (each records itself, and they replace
+    objects) by a fingerprint and redoes only the parts that changed; after changing a
+    document any other way (an array in place, a field set by hand) call ``invalidate()``
+    (or ``interpolate.invalidate(doc)``). Adding, removing or replacing parts and changing
+    key views are noticed without.
     """
 
     def __init__(self, doc: Document, weak: bool = False) -> None:
         self._doc: Document | weakref.ref[Document] = weakref.ref(doc) if weak else doc
         self._signature: tuple[Any, ...] | None = None
+        self._shallow: tuple[Any, ...] | None = None
         self._model: PreparedModel | None = None
         self._weights: ViewWeights | None = None
         self._parts: PartCache = {}
@@ -62,18 +65,29 @@ class Interpolator:
     def invalidate(self) -> None:
         """Forget all preprocessing (after editing geometry arrays in place)."""
         self._signature = None
+        self._shallow = None
         self._model = None
         self._parts.clear()
 
     @property
     def model(self) -> PreparedModel:
-        """The preprocessed document, rebuilt (changed parts only) when it has changed."""
-        signature = document_signature(self.doc)
+        """The preprocessed document, rebuilt (changed parts only) when it has changed.
+
+        The full fingerprint (every part, view, path and array by identity: ~600 calls on the
+        bunny, a fifth of a frame's interpolation) is taken only after an edit was recorded
+        (``model.document.note_edit``: every command records its own) or when the key views or
+        the list of parts differ; in between, that shallow check is all a frame pays."""
+        doc = self.doc
+        shallow = (edit_count(), id(doc.parts), tuple(map(id, doc.parts)), views_signature(doc))
+        if self._model is not None and shallow == self._shallow:
+            return self._model
+        signature = document_signature(doc)
         if self._model is None or signature != self._signature:
-            self._model = prepare(self.doc, self._parts)
+            self._model = prepare(doc, self._parts)
             if self._weights is None or self._signature is None or signature[0] != self._signature[0]:
                 self._weights = ViewWeights(self._model.orientations)
             self._signature = signature
+        self._shallow = shallow
         return self._model
 
     def weights(self, pitch: float, yaw: float) -> np.ndarray:

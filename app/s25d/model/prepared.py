@@ -3,8 +3,9 @@
 Each part is preprocessed on its own (``correspondence.prepare_part``) and cached by a
 fingerprint of what it reads, so after an edit only the edited parts are redone; the
 concatenation here is cheap. The fingerprints hold ids of geometry arrays: commands
-replace objects (so they change the ids); editing an array in place needs an explicit
-``Interpolator.invalidate()``.
+replace objects (so they change the ids) and record each edit (``document.note_edit``),
+which is when the interpolator takes them again; editing a document any other way needs
+an explicit ``Interpolator.invalidate()``.
 """
 from __future__ import annotations
 
