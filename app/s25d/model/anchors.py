@@ -10,6 +10,7 @@ view), a tiny ridge term puts it at 0 (the minimum-norm solution).
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
 
 import numpy as np
@@ -22,12 +23,11 @@ POLE_TOLERANCE_DEG = 1e-6
 
 
 def view_rotation(pitch: float, yaw: float) -> np.ndarray:
-    """Rx(pitch) @ Ry(yaw), degrees."""
-    p, y = np.radians(pitch), np.radians(yaw)
-    cp, sp, cy, sy = np.cos(p), np.sin(p), np.cos(y), np.sin(y)
-    rx = np.array([[1.0, 0.0, 0.0], [0.0, cp, -sp], [0.0, sp, cp]])
-    ry = np.array([[cy, 0.0, sy], [0.0, 1.0, 0.0], [-sy, 0.0, cy]])
-    return rx @ ry
+    """Rx(pitch) @ Ry(yaw), degrees: written out with ``math`` (every frame asks for a few;
+    the numpy products of 3x3 matrices cost ten times more)."""
+    p, y = math.radians(pitch), math.radians(yaw)
+    cp, sp, cy, sy = math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array([[cy, 0.0, sy], [sp * sy, cp, -sp * cy], [-cp * sy, sp, cp * cy]])
 
 
 def is_pole(pitch: float) -> bool:
@@ -35,12 +35,18 @@ def is_pole(pitch: float) -> bool:
     return abs(abs(pitch) - 90.0) <= POLE_TOLERANCE_DEG
 
 
+def pole_roll_angle(pitch: float, drawn_yaw: float, yaw: float) -> float:
+    """The angle (radians) of ``pole_roll``: the first column of
+    ``view_rotation(pitch, yaw) @ view_rotation(pitch, drawn_yaw).T`` is
+    (cos(yaw - drawn_yaw), sin(pitch) sin(yaw - drawn_yaw), ...)."""
+    turn = math.radians(yaw - drawn_yaw)
+    return math.atan2(math.sin(math.radians(pitch)) * math.sin(turn), math.cos(turn))
+
+
 def pole_roll(pitch: float, drawn_yaw: float, yaw: float) -> np.ndarray:
     """The 2x2 in-plane rotation taking a pole drawing made at ``drawn_yaw`` to ``yaw``."""
-    turn = view_rotation(pitch, yaw) @ view_rotation(pitch, drawn_yaw).T
-    roll = turn[:2, :2]
-    angle = np.arctan2(roll[1, 0], roll[0, 0])
-    c, s = np.cos(angle), np.sin(angle)
+    angle = pole_roll_angle(pitch, drawn_yaw, yaw)
+    c, s = math.cos(angle), math.sin(angle)
     return np.array([[c, -s], [s, c]])
 
 

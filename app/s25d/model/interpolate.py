@@ -20,12 +20,13 @@ stack of layers in its drawing order (or as its depth hints say) at every orient
 """
 from __future__ import annotations
 
+import math
 import weakref
 from typing import Any
 
 import numpy as np
 
-from s25d.model.anchors import pole_roll, view_rotation
+from s25d.model.anchors import pole_roll_angle, view_rotation
 from s25d.model.document import Document, edit_count
 from s25d.model.pole_alignment import lookup, start_fractions
 from s25d.model.prepared import PartCache, PoleTracks, PreparedModel, document_signature, prepare, views_signature
@@ -150,12 +151,12 @@ class Interpolator:
     def _pole_samples(model: PreparedModel, v: int, yaw: float) -> np.ndarray:
         """A top or bottom view's samples turned to ``yaw``, start points re-picked (complex x + iy)."""
         pitch, drawn_yaw = model.orientations[v]
-        roll = pole_roll(pitch, drawn_yaw, yaw)
-        turn = complex(roll[0, 0], roll[1, 0])  # [[c, -s], [s, c]] as c + is
+        angle = pole_roll_angle(pitch, drawn_yaw, yaw)
+        turn = complex(math.cos(angle), math.sin(angle))  # pole_roll's [[c, -s], [s, c]] as c + is
         samples = model.complex_samples[v] * turn
         pole: PoleTracks | None = model.pole_tracks.get(v)
         if pole is not None:
-            phi = np.full(len(pole.turn), np.arctan2(roll[1, 0], roll[0, 0]))
+            phi = np.full(len(pole.turn), angle)
             fraction = start_fractions(pole.tables, pole.turn, pole.alpha0, pole.target, phi)
             start = fraction * pole.dense_count + lookup(pole.corrections, yaw) * pole.samples_per_point
             # Each curve is stored twice over (plus its first sample again), so a start taken

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from s25d.model.anchors import pole_roll
+from s25d.model.anchors import pole_roll_angle
 
 CORRECTION_STEPS = 36
 """Yaws (every 10 degrees) at which the start correction is tabulated."""
@@ -35,8 +35,7 @@ def start_fractions(tables: np.ndarray, turn: np.ndarray, alpha0: np.ndarray, ta
 
 
 def roll_angle(pitch: float, drawn_yaw: float, yaw: float) -> float:
-    roll = pole_roll(pitch, drawn_yaw, yaw)
-    return float(np.arctan2(roll[1, 0], roll[0, 0]))
+    return pole_roll_angle(pitch, drawn_yaw, yaw)
 
 
 def correction_yaws() -> np.ndarray:

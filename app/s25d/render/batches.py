@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
 
 from s25d.render.frame import PartDraw
 from s25d.render.grid import MAX_TES_VERTICES, ShadedParts
@@ -32,15 +31,24 @@ class Batch:
 
     @property
     def fan(self) -> tuple[int, int]:
-        return self.parts[0].fan[0], sum(part.fan[1] for part in self.parts)
+        parts = self.parts
+        if len(parts) == 1:
+            return parts[0].fan
+        return parts[0].fan[0], sum([part.fan[1] for part in parts])
 
     @property
     def fan_counts(self) -> tuple[int, ...]:
-        return tuple(count for part in self.parts for count in part.fan_counts)
+        parts = self.parts
+        if len(parts) == 1:
+            return parts[0].fan_counts
+        return tuple([count for part in parts for count in part.fan_counts])
 
     @property
     def fringe(self) -> tuple[int, int]:
-        return self.parts[0].fringe[0], sum(part.fringe[1] for part in self.parts)
+        parts = self.parts
+        if len(parts) == 1:
+            return parts[0].fringe
+        return parts[0].fringe[0], sum([part.fringe[1] for part in parts])
 
 
 def _apart(a: tuple[float, float, float, float], b: tuple[float, float, float, float], margin: float) -> bool:
@@ -54,11 +62,12 @@ def _follows(first: tuple[int, int], second: tuple[int, int]) -> bool:
 def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float = APART_PX) -> bool:
     """Whether ``part`` (next in drawing order) can be drawn with ``batch``."""
     head, last = batch.parts[0], batch.parts[-1]
-    if part.fill != head.fill or part.fill == "none" or part.fill_rule != head.fill_rule or head.stroke_cover_first >= 0:
+    fill = part.fill
+    if fill != head.fill or fill == "none" or part.fill_rule != head.fill_rule or head.stroke_cover_first >= 0:
         return False
     if part.stroke_cover_first >= 0 or not _follows(last.fan, part.fan) or not _follows(last.fringe, part.fringe):
         return False
-    if part.fill == "shaded":
+    if fill == "shaded":
         mine, theirs = shadings[part.view_index], shadings[head.view_index]
         if mine.effect is None or mine.effect.geometry_glsl or mine.material is None or theirs.material is None:
             return False
@@ -66,9 +75,13 @@ def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float =
             return False
         if part.shaded_index != last.shaded_index + 1:
             return False
-    elif not np.array_equal(part.color, head.color):
+    elif part.color is not head.color and part.color.tolist() != head.color.tolist():
         return False
-    return all(_apart(part.rect_px, other.rect_px, margin) for other in batch.parts)
+    rect = part.rect_px
+    for other in batch.parts:
+        if not _apart(rect, other.rect_px, margin):
+            return False
+    return True
 
 
 def group_parts(parts: list[PartDraw], shadings: list[Shading], margin: float = APART_PX) -> list[Batch]:

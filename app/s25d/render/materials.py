@@ -34,22 +34,39 @@ class Shading:
 
 
 class MaterialResolver:
-    """Resolves each material of a document once per frame (``resolve`` per shape)."""
+    """Resolves each material of a document once per frame (``resolve`` per shape).
 
-    def __init__(self, doc: Document, effects: Any) -> None:
+    ``cache`` (kept by the renderer from frame to frame) saves checking and clamping the
+    parameters of a material again while it, its parameters and its installed effect are
+    what they were: each frame then compares them instead (the parameters by value, so an
+    edit in place is seen)."""
+
+    def __init__(self, doc: Document, effects: Any, cache: dict[str, tuple] | None = None) -> None:
         self.doc = doc
         self.effects = effects
         self._resolved: dict[str, ResolvedMaterial] = {}
+        self._cache = cache
 
     def _material(self, material: Material) -> ResolvedMaterial:
         resolved = self._resolved.get(material.id)
         if resolved is None:
-            resolved = resolve_material(material, self.effects.get, f"materials.{material.id}")
+            spec = self.effects.get(material.effect)
+            kept = self._cache.get(material.id) if self._cache is not None else None
+            if (kept is not None and kept[0] is material and kept[1] is spec and kept[2] == material.effect
+                    and kept[3] == material.fallback and kept[4] == material.params):
+                resolved = kept[5]
+            else:
+                resolved = resolve_material(material, lambda _effect: spec, f"materials.{material.id}")
+                if self._cache is not None:
+                    if len(self._cache) > 256:  # materials of documents long closed
+                        self._cache.clear()
+                    self._cache[material.id] = (material, spec, material.effect, copy.deepcopy(material.fallback),
+                                                copy.deepcopy(material.params), resolved)
             self._resolved[material.id] = resolved
         return resolved
 
     def resolve(self, shape: ShapeAt) -> Shading:
-        fill: RGBA = tuple(float(c) for c in shape.fill)  # type: ignore[assignment]
+        fill: RGBA = tuple(map(float, shape.fill))  # type: ignore[assignment]
         material = self.doc.materials.get(shape.material) if shape.material else None
         if material is None:
             return Shading(None, None, {}, fill)
@@ -58,7 +75,7 @@ class MaterialResolver:
             return Shading(material, None, {}, resolved.fallback)
         color = fill
         if resolved.spec.solid and "color" in material.params and "color" in resolved.values:
-            color = tuple(float(c) for c in resolved.values["color"])[:4]  # type: ignore[assignment]
+            color = tuple(map(float, resolved.values["color"]))[:4]  # type: ignore[assignment]
         return Shading(material, resolved.spec, resolved.values, color)
 
 

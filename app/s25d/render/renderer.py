@@ -141,6 +141,7 @@ class Renderer:
         self.grid.max_level = min(self.grid.max_level, int(GL.glGetIntegerv(GL.GL_MAX_TESS_GEN_LEVEL)))
         self._target: RenderTarget | MultisampleTarget | None = None
         self.effect_errors: dict[str, str] = {}
+        self._materials: dict[str, tuple] = {}  # MaterialResolver's cache, from frame to frame
         self.max_size = min(
             int(GL.glGetIntegerv(GL.GL_MAX_TEXTURE_SIZE)), int(GL.glGetIntegerv(GL.GL_MAX_RENDERBUFFER_SIZE))
         )
@@ -184,7 +185,7 @@ class Renderer:
 
     def plan(self, doc: Document, view: ViewAt, mode: Mode) -> tuple[list[ShapePlan], list[Shading]]:
         """Per shape: shaded or solid and its solid colour (normal map: every fill is shaded)."""
-        resolver = MaterialResolver(doc, self.effects)
+        resolver = MaterialResolver(doc, self.effects, self._materials)
         plans, shadings = [], []
         compiles: dict[int, bool] = {}  # per effect, asked once a frame (not once a part)
         for shape in view.shapes:
