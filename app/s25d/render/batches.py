@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-
 from s25d.render.frame import PartDraw
 from s25d.render.grid import MAX_TES_VERTICES, ShadedParts
 from s25d.render.materials import Shading
