@@ -72,6 +72,14 @@ class ViewWeights:
         self._delaunay = Delaunay(self._points)
         self._simplices = self._delaunay.simplices
         self._inverse, self._origin = self._barycentric_maps(self._points[self._simplices])
+        # The same maps as plain floats, per triangle (m00, m01, m10, m11, cx, cy, owners of
+        # a, b, c): a query is a few dozen float operations, where numpy calls on arrays this
+        # small cost more (and far more when a frame finds numpy's code out of the cache).
+        self._rows = [
+            (*(float(v) for v in inverse.ravel()), float(origin[0]), float(origin[1]), *(int(o) for o in owners))
+            for inverse, origin, owners in zip(self._inverse, self._origin, self._owners[self._simplices])
+        ]
+        self._last = 0  # the triangle of the last query: an orbit usually stays in it
         hull = self._delaunay.convex_hull
         self._hull_a = self._points[hull[:, 0]]
         self._hull_b = self._points[hull[:, 1]]
@@ -125,16 +133,41 @@ class ViewWeights:
         pitch = float(np.clip(pitch, -90.0, 90.0))
         if self._ring is not None:
             return self._ring_weights(yaw, weights)
-        query = np.array([yaw, pitch])
-        bary = np.einsum("sij,sj->si", self._inverse, query - self._origin)  # (S, 2)
-        corners = np.column_stack([bary, 1.0 - bary.sum(axis=1)])
-        worst = corners.min(axis=1)
-        simplex = int(np.argmax(worst))
-        if worst[simplex] >= -1e-9:
-            corner = np.clip(corners[simplex], 0.0, None)
-            np.add.at(weights, self._owners[self._simplices[simplex]], corner / corner.sum())
-            return weights
-        return self._nearest_edge_weights(query, weights)
+        found = self._triangle(yaw, pitch)
+        if found is None:
+            return self._nearest_edge_weights(np.array([yaw, pitch]), weights)
+        u, v, w, owner_a, owner_b, owner_c = found
+        total = u + v + w
+        weights[owner_a] += u / total
+        weights[owner_b] += v / total
+        weights[owner_c] += w / total
+        return weights
+
+    def _triangle(self, yaw: float, pitch: float) -> tuple[float, float, float, int, int, int] | None:
+        """The barycentric coordinates (clipped at 0) and owners of the triangle holding the
+        query, the one whose smallest coordinate is largest; None outside the hull. The last
+        query's triangle is tried first: a query strictly inside a triangle is in no other."""
+        rows = self._rows
+        m00, m01, m10, m11, cx, cy, a, b, c = rows[self._last]
+        dx, dy = yaw - cx, pitch - cy
+        u, v = m00 * dx + m01 * dy, m10 * dx + m11 * dy
+        w = 1.0 - u - v
+        if u > 0.0 and v > 0.0 and w > 0.0:
+            return u, v, w, a, b, c
+        best, best_worst = -1, -np.inf
+        for index, (m00, m01, m10, m11, cx, cy, _a, _b, _c) in enumerate(rows):
+            dx, dy = yaw - cx, pitch - cy
+            u, v = m00 * dx + m01 * dy, m10 * dx + m11 * dy
+            worst = min(u, v, 1.0 - u - v)
+            if worst > best_worst:
+                best, best_worst = index, worst
+        if best_worst < -1e-9:
+            return None
+        self._last = best
+        m00, m01, m10, m11, cx, cy, a, b, c = rows[best]
+        dx, dy = yaw - cx, pitch - cy
+        u, v = m00 * dx + m01 * dy, m10 * dx + m11 * dy
+        return max(u, 0.0), max(v, 0.0), max(1.0 - u - v, 0.0), a, b, c
 
     @staticmethod
     def _barycentric_maps(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

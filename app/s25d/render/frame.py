@@ -238,12 +238,9 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     rings: list[list[np.ndarray]] = [[] for _ in range(count)]
     for index, ring in zip(owners, per_ring):
         rings[index].append(ring)
-    rects = [(0.0, 0.0, 0.0, 0.0)] * count
-    flips = [np.zeros(0, dtype=bool)] * count
-    fan_ranges = [(0, 0)] * count
-    fan_counts: list[tuple[int, ...]] = [()] * count
     if not len(thin.points):
-        return FillOutlines(rings, rects, flips, np.zeros((0, 2)), fan_ranges, fan_counts)
+        return FillOutlines(rings, [(0.0, 0.0, 0.0, 0.0)] * count, [np.zeros(0, dtype=bool)] * count, np.zeros((0, 2)),
+                            [(0, 0)] * count, [()] * count)
     ring_of = thin.ring_of()
     lo = np.full((count, 2), np.inf)
     hi = np.full((count, 2), -np.inf)
@@ -252,17 +249,21 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     np.maximum.at(hi, owner[nonempty], np.maximum.reduceat(thin.points, thin.starts[nonempty]))
     following = thin.following(thin.points)  # each point's successor, by slicing (not a gather)
     cross = thin.points[:, 0] * following[:, 1] - following[:, 0] * thin.points[:, 1]
-    clockwise = np.bincount(ring_of, weights=cross, minlength=len(per_ring)) < 0.0
-    ring_flips = np.zeros(len(per_ring), dtype=bool)
+    ring_flips = np.bincount(ring_of, weights=cross, minlength=len(per_ring)) < 0.0  # clockwise: filled on the right
     ring_counts = np.bincount(owner, minlength=count)
     ring_first = (np.cumsum(ring_counts) - ring_counts).tolist()  # rings are stored shape after shape
+    counts_of = ring_counts.tolist()
     bounds = np.hstack([lo - margin_px, hi + margin_px]).tolist()
     half_px = (0.5 * np.maximum(hi[:, 0] - lo[:, 0], hi[:, 1] - lo[:, 1])).tolist()
-    for index in sorted(set(owners)):
-        first, n = ring_first[index], int(ring_counts[index])
-        rects[index] = tuple(bounds[index])  # type: ignore[assignment]
-        flips[index] = clockwise[first:first + 1] if n == 1 else inward_right_sides(rings[index], view.shapes[index].fill_rule)
-        ring_flips[first:first + n] = flips[index]
+    rects: list[tuple[float, float, float, float]] = [
+        tuple(box) if n else (0.0, 0.0, 0.0, 0.0) for box, n in zip(bounds, counts_of)]  # type: ignore[misc]
+    # A shape of one ring is filled on the ring's right when the ring is clockwise (either
+    # rule); one of several rings asks inward_right_sides (a probe under its fill rule).
+    for index, n in enumerate(counts_of):
+        if n > 1:
+            first = ring_first[index]
+            ring_flips[first:first + n] = inward_right_sides(rings[index], view.shapes[index].fill_rule)
+    flips = [ring_flips[first:first + n] for first, n in zip(ring_first, counts_of)]
     # Fans: anchored at the first point of each shape's first ring of three or more points, over
     # the rings moved inward by ``inset_px`` (the fringe shades the half pixel inside the contour).
     offsets = miter_normals(thin, ring_flips)  # the stencil inset now, the fringes later
@@ -284,11 +285,17 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     fans = corners[source]
     blocks = block.tolist()
     starts = block_start.tolist()
-    for index in sorted(set(owners)):
-        first, n = ring_first[index], int(ring_counts[index])
-        counts = tuple(b for b in blocks[first:first + n] if b)
-        fan_ranges[index] = (starts[first] if counts else 0, sum(counts))
-        fan_counts[index] = counts
+    fan_ranges: list[tuple[int, int]] = []
+    fan_counts: list[tuple[int, ...]] = []
+    for first, n in zip(ring_first, counts_of):
+        if n == 1:
+            size = blocks[first]
+            fan_counts.append((size,) if size else ())
+            fan_ranges.append((starts[first] if size else 0, size))
+        else:
+            sizes = tuple(b for b in blocks[first:first + n] if b)
+            fan_counts.append(sizes)
+            fan_ranges.append((starts[first] if sizes else 0, sum(sizes)))
     return FillOutlines(rings, rects, flips, fans, fan_ranges, fan_counts, thin, owner, ring_flips, offsets, half_px)
 
 
