@@ -99,10 +99,10 @@ class Interpolator:
 
     def view_at(self, pitch: float, yaw: float) -> ViewAt:
         """Every visible part at (pitch, yaw), back to front; ValueError for a non-finite angle."""
-        if not (np.isfinite(pitch) and np.isfinite(yaw)):
+        if not (math.isfinite(pitch) and math.isfinite(yaw)):
             raise ValueError(f"orientation ({pitch}, {yaw}): pitch and yaw must be finite degrees")
         model = self.model
-        pitch = float(np.clip(pitch, -90.0, 90.0))
+        pitch = min(max(float(pitch), -90.0), 90.0)
         yaw = wrap_yaw(float(yaw))
         result = ViewAt(pitch, yaw)
         if not model.parts:
@@ -126,7 +126,7 @@ class Interpolator:
         order = np.lexsort((model.part_index, key))
         by_part = self._tracks_by_part(model)
         normalised = part_weights / np.where(part_total > 0, part_total, 1.0)[:, None]
-        fills = np.einsum("pv,pvc->pc", normalised, model.fills).tolist()  # all parts at once
+        fills = (normalised[:, :, None] * model.fills).sum(axis=1).tolist()  # all parts at once
         strongest = np.argmax(normalised, axis=1).tolist()
         track_share = (track_total / np.where(part_total > 0, part_total, 1.0)[[t.part for t in model.tracks]]).tolist()
         for p in order.tolist():

@@ -22,8 +22,14 @@ class Camera:
 
     def to_pixels(self, points: np.ndarray) -> np.ndarray:
         """View-plane model units (N, 2) to window pixels (N, 2), float64."""
+        pts = np.asarray(points, dtype=np.float64)
+        if pts.ndim == 2 and pts.shape[1] == 2 and pts.flags.c_contiguous:
+            # As complex x + iy: numpy's (N, 2) * scalar + (2,) runs an inner loop of two, ~5x slower.
+            cx, cy = self.center
+            offset = complex(self.width * 0.5 - cx * self.scale, self.height * 0.5 - cy * self.scale)
+            return (pts.view(np.complex128)[:, 0] * self.scale + offset).view(np.float64).reshape(-1, 2)
         offset = np.array([self.width * 0.5, self.height * 0.5]) - np.asarray(self.center) * self.scale
-        return np.asarray(points, dtype=np.float64) * self.scale + offset
+        return pts * self.scale + offset
 
     def to_view(self, pixels: np.ndarray) -> np.ndarray:
         """Window pixels (N, 2) back to view-plane model units."""

@@ -282,7 +282,7 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
     used = np.flatnonzero(usable_ring)
     source[block_start[used]] = first_usable[owner[used]]
     source[block_start[used] + thin.lengths[used] + 1] = thin.starts[used]
-    fans = corners[source]
+    fans = np.take(corners, source, axis=0)  # row copies: a fancy index of (N, 2) rows costs ~8 times more
     blocks = block.tolist()
     starts = block_start.tolist()
     fan_ranges: list[tuple[int, int]] = []

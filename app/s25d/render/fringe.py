@@ -78,23 +78,26 @@ def fill_fringes(
     if offsets is None:
         offsets = miter_normals(rings, flips)
     count, ring_count = len(rings.points), len(rings.lengths)
-    unit = offsets / np.maximum(np.hypot(offsets[:, 0], offsets[:, 1]), 1e-12)[:, None]
     ring_of = rings.ring_of()
-    # Each point's pair, written contiguously; then one gather lays the pairs out ring by ring.
+    # Each point's pair, written contiguously as complex numbers (position, unit offset,
+    # width + i part: three per vertex), columns of one point at a time: numpy's arithmetic on
+    # (N, 2) arrays against (2,) or (N, 1) ones runs an inner loop of two and costs ~5 times more.
+    z, offset = as_complex(rings.points), as_complex(offsets)
+    part = np.asarray(parts, dtype=np.float64)[ring_of]
     per_point = np.empty((count, 2, FLOATS))
-    per_point[:, 0, 0:2] = rings.points + offsets * width
-    per_point[:, 1, 0:2] = rings.points - offsets * width
-    per_point[:, :, 2:4] = unit[:, None, :]
-    per_point[:, 0, 4] = width
-    per_point[:, 1, 4] = -width
-    per_point[:, :, 5] = np.asarray(parts, dtype=np.float64)[ring_of][:, None]
+    slots = per_point.view(np.complex128)  # (count, 2, 3)
+    slots[:, 0, 0] = z + offset * width
+    slots[:, 1, 0] = z - offset * width
+    slots[:, 0, 1] = slots[:, 1, 1] = offset / np.maximum(np.abs(offset), 1e-12)
+    slots[:, 0, 2] = width + 1j * part
+    slots[:, 1, 2] = -width + 1j * part
     ring_index = np.arange(ring_count)
     joins = rings.starts + 2 * ring_index
     source = np.empty(count + 2 * ring_count, dtype=np.int64)
     source[np.arange(count) + 2 * ring_of + 1] = np.arange(count)  # the pair of each point
     source[rings.starts + rings.lengths + 2 * ring_index + 1] = rings.starts  # closing pair
     source[joins] = rings.starts
-    pairs = per_point[source]
+    pairs = np.take(per_point, source, axis=0)  # row copies: a fancy index of rows costs ~8 times more
     pairs[joins, 1] = per_point[rings.starts, 0]  # joins: (previous ring's i0, this ring's o0)
     pairs[joins[1:], 0] = per_point[rings.starts[:-1], 1]
     pairs[joins[0], 0] = per_point[rings.starts[0], 0]

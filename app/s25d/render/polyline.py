@@ -126,13 +126,15 @@ def decimated_rings(rings: Rings, step_px: float, turn_deg: float = 8.0, max_poi
     keep[1:] = cell[1:] != cell[:-1]
     keep[rings.starts] = True
     keep[rings.lengths[ring_of] <= 8] = True  # short rings are kept as they are
-    kept_per_ring = np.bincount(ring_of[keep], minlength=len(rings.lengths))
+    kept_per_ring = np.zeros(len(rings.lengths), dtype=np.int64)
+    kept_per_ring[used] = np.add.reduceat(keep, firsts)  # rings with points, in order: one sum each
+    points = np.compress(keep, pts, axis=0)  # a boolean index of (N, 2) rows costs ~6 times more
     if kept_per_ring.max(initial=0) > max_points:  # rare: such rings are resampled instead
-        kept = split_rows(pts[keep], kept_per_ring)
+        kept = split_rows(points, kept_per_ring)
         originals = rings.split(pts)
         return Rings.of([resample(original, True, max_points) if len(ring) > max_points else ring
                          for ring, original in zip(kept, originals)])
-    return Rings(pts[keep], np.cumsum(kept_per_ring) - kept_per_ring, kept_per_ring)
+    return Rings(points, np.cumsum(kept_per_ring) - kept_per_ring, kept_per_ring)
 
 
 def winding_numbers(test_points: np.ndarray, rings: list[np.ndarray]) -> np.ndarray:
@@ -250,15 +252,15 @@ class Rings:
         slots = np.arange(len(self.points)) + ring_of
         closing = self.starts + self.lengths + np.arange(len(counts))
         size = len(self.points) + len(counts)
-        xp, fp = np.empty(size), np.empty((size, 2))
-        xp[slots], fp[slots] = cumulative + offsets[ring_of], self.points
-        xp[closing], fp[closing] = perimeters + offsets, self.points[self.starts]
+        z = as_complex(self.points)
+        xp, fp = np.empty(size), np.empty(size, dtype=np.complex128)
+        xp[slots], fp[slots] = cumulative + offsets[ring_of], z
+        xp[closing], fp[closing] = perimeters + offsets, z[self.starts]
         wanted_ring = np.repeat(np.arange(len(counts)), counts)
         first = np.cumsum(counts) - counts
         step = np.where(counts > 0, perimeters / np.maximum(counts, 1), 0.0)
         at = offsets[wanted_ring] + (np.arange(counts.sum()) - first[wanted_ring]) * step[wanted_ring]
-        points = np.column_stack([np.interp(at, xp, fp[:, 0]), np.interp(at, xp, fp[:, 1])])
-        return Rings(points, first, counts)
+        return Rings(as_points(np.interp(at, xp, fp)), first, counts)  # x and y in one interpolation
 
 
 def inside(winding: np.ndarray, fill_rule: str) -> np.ndarray:
