@@ -29,7 +29,7 @@ import numpy as np
 
 from s25d.model.view import ConstraintAt, ShapeAt
 from s25d.render.camera import Camera
-from s25d.render.polyline import Rings, inside, next_points, path_length, previous_points, resample, split_rows, winding_numbers
+from s25d.render.polyline import Rings, as_complex, as_points, inside, next_points, path_length, previous_points, resample, split_rows, winding_numbers
 
 SEGMENT_PX = 16.0  # target segment length on screen (final image pixels)
 MIN_SEGMENTS = 12
@@ -195,10 +195,10 @@ def constraint_points_many(shapes: list[ShapeAt], camera: Camera, step_px: float
     if not items:
         return [empty] * len(shapes)
     lines = Rings.of([c.polyline for _, c in items])  # open polylines, end to end
-    px = camera.to_pixels(lines.points)
+    px = as_complex(camera.to_pixels(lines.points))  # x + iy: no (N, 2) broadcasting below
     line_of = lines.ring_of()
     step = np.zeros(len(px))
-    step[1:] = np.hypot(px[1:, 0] - px[:-1, 0], px[1:, 1] - px[:-1, 1])
+    step[1:] = np.abs(px[1:] - px[:-1])
     step[lines.starts] = 0.0
     along = np.cumsum(step)
     along -= along[lines.starts][line_of]  # arc length from each stroke's start
@@ -210,16 +210,16 @@ def constraint_points_many(shapes: list[ShapeAt], camera: Camera, step_px: float
     local = np.arange(counts.sum()) - first[wanted]
     at = offsets[wanted] + local * (totals / np.maximum(counts - 1, 1))[wanted]
     xp = along + offsets[line_of]
-    pts = np.column_stack([np.interp(at, xp, px[:, 0]), np.interp(at, xp, px[:, 1])])
+    pts = np.interp(at, xp, px)  # x and y in one interpolation
     last = first + counts - 1
     ahead, behind = np.arange(len(pts)) + 1, np.arange(len(pts)) - 1
     ahead[last], behind[first] = last, first  # one-sided differences at each stroke's ends
     tangent = pts[ahead] - pts[behind]
-    normal = np.column_stack([tangent[:, 1], -tangent[:, 0]])
-    normal /= np.maximum(np.hypot(normal[:, 0], normal[:, 1]), 1e-12)[:, None]
+    normal = tangent * -1j / np.maximum(np.abs(tangent), 1e-12)  # (ty, -tx) / |t|
     away = np.array([(c.kind == "ridge") != bool(c.flip) for _, c in items])
     normal[away[wanted]] *= -1.0
-    rows = np.hstack([pts, normal])
+    rows = np.empty((len(pts), 4))
+    rows[:, 0:2], rows[:, 2:4] = as_points(pts), as_points(normal)
     per_item = split_rows(rows, counts)
     out: list[list[np.ndarray]] = [[] for _ in shapes]
     for (k, _), block in zip(items, per_item):
