@@ -191,6 +191,18 @@ def test_steady_frames_skip_the_full_fingerprint(monkeypatch):
     assert [s.part_id for s in interpolator.view_at(0, 0).shapes] == ["a"]
 
 
+def test_pole_views_dense_sampling_is_fine_enough(monkeypatch):
+    import s25d.model.correspondence as correspondence
+
+    doc = bunny_like(6)
+    angles = [(pitch, yaw) for pitch in (40, 70, 85, 90) for yaw in range(-180, 180, 15)]
+    used = [np.vstack([s.paths[0] for s in Interpolator(doc).view_at(p, y).shapes]) for p, y in angles]
+    monkeypatch.setattr(correspondence, "POLE_OVERSAMPLING", 16)
+    fine = [np.vstack([s.paths[0] for s in Interpolator(doc).view_at(p, y).shapes]) for p, y in angles]
+    extent = np.ptp(np.vstack(fine), axis=0).max()
+    assert max(np.abs(a - b).max() for a, b in zip(used, fine)) < 5e-5 * extent  # once over: 8e-5
+
+
 def test_invalidate_after_editing_arrays_in_place():
     doc = ellipsoid_doc(three_views(), [("a", (0, 0, 0), (2, 2, 2))])
     before = interpolate_view(doc, 0, 0).shapes[0].bounds()

@@ -25,7 +25,11 @@ from s25d.model.view_weights import ViewWeights
 MIN_SAMPLES, MAX_SAMPLES = 128, 512
 """Points per closed or open subpath: 32 per Bézier segment, within these bounds."""
 CONSTRAINT_SAMPLES = 48
-POLE_OVERSAMPLING = 8
+POLE_OVERSAMPLING = 2
+"""Dense samples per track sample of a pole view's closed curves, between which a turned start
+point is interpolated linearly: twice the samples stay within 5e-5 of the model's size of
+16 times' (0.01 px on the bunny at 1024x768, against 8 times; tested), and the table a frame reads
+is a quarter of eight times' (280 KB, not 1.1 MB, per pole view of the bunny)."""
 ANGLE_TABLE_SIZE = 720
 
 
