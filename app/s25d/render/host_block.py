@@ -5,6 +5,8 @@ block at binding 0, so switching programs costs no uniform calls.
 """
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,12 +34,13 @@ class LightState:
 def light_state(doc: Document, rotation: np.ndarray) -> LightState:
     """The document's lights in view space: turned by ``rotation`` when they live in model space."""
     dirs, colors = [], []
-    for light in doc.lights[:MAX_LIGHTS]:
-        d = np.asarray(light.direction, dtype=np.float64)
-        if doc.light_space == "model":
-            d = rotation @ d
-        d = d / max(float(np.linalg.norm(d)), 1e-12)
-        dirs.append(tuple(round(float(v), 6) for v in d))
+    turn = rotation.tolist() if doc.light_space == "model" else None
+    for light in doc.lights[:MAX_LIGHTS]:  # in plain floats: a few lights, every frame
+        x, y, z = (float(v) for v in light.direction)
+        if turn is not None:
+            x, y, z = (row[0] * x + row[1] * y + row[2] * z for row in turn)
+        size = max(math.sqrt(x * x + y * y + z * z), 1e-12)
+        dirs.append((round(x / size, 6), round(y / size, 6), round(z / size, 6)))
         colors.append(tuple(round(float(c) * float(light.intensity), 6) for c in light.color))
     return LightState(tuple(dirs), tuple(colors))
 

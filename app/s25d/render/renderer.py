@@ -296,7 +296,7 @@ class Renderer:
     ) -> Spheres:
         """Each shaded material's sphere texture, re-rendered only where its state changed."""
         spheres = {}
-        rotation_key = tuple(np.round(rotation, 6).ravel())
+        rotation_key = tuple(round(v, 6) for v in rotation.ravel().tolist())
         for part in frame.parts:
             shading = shadings[part.view_index]
             if part.fill != "shaded" or shading.material is None or shading.effect is None:

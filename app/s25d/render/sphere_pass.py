@@ -37,7 +37,25 @@ def sphere_state(
     """The cache key of a proxy sphere: everything its pixels depend on."""
     turns = light_space == "model" or "s25d_view_rotation" in spec.sphere_glsl
     timed = "s25d_time" in spec.sphere_glsl
-    return (spec.program_key(), params_key(values), lights, rotation_key if turns else (), time if timed else 0.0)
+    return (spec.program_key(), values_key(values), lights, rotation_key if turns else (), time if timed else 0.0)
+
+
+_VALUES_KEYS: dict[int, tuple[dict[str, Any], str]] = {}
+
+
+def values_key(values: dict[str, Any]) -> str:
+    """``params_key(values)``, remembered for the same dict: a material's resolved values are
+    one dict from frame to frame until it changes (render.materials), and hashing them again
+    (JSON, then SHA-256) is the most of a sphere's per-frame check. The renderer never
+    changes a values dict after it is made."""
+    kept = _VALUES_KEYS.get(id(values))
+    if kept is not None and kept[0] is values:
+        return kept[1]
+    if len(_VALUES_KEYS) > 256:
+        _VALUES_KEYS.clear()
+    key = params_key(values)
+    _VALUES_KEYS[id(values)] = (values, key)
+    return key
 
 
 class ProxySpheres:
