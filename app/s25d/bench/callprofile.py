@@ -22,6 +22,8 @@ from dataclasses import dataclass, field
 from s25d.render.gl import platform as _platform  # noqa: F401
 import OpenGL.GL as GLmodule
 
+from s25d.render.gl import fast
+
 UPLOAD_CALLS = frozenset({
     "glBufferData", "glBufferSubData", "glNamedBufferData", "glNamedBufferSubData", "glBufferStorage",
     "glMapBuffer", "glMapBufferRange", "glUnmapBuffer", "glFlushMappedBufferRange", "glCopyBufferSubData",
@@ -83,21 +85,22 @@ def _counted(name: str, function: Callable, tally: CallTally) -> Callable:
 def gl_calls_timed() -> Iterator[CallTally]:
     """Wrap every ``OpenGL.GL.gl*`` function with a timer for the duration of the block.
 
-    Only calls made through the module attribute (``GL.glDrawArrays``) are seen, which is
-    how s25d's renderer calls GL.
+    Only calls made through the module attribute (``GL.glDrawArrays``, or ``fast.gl*`` of
+    ``s25d.render.gl.fast``, which is wrapped too) are seen, which is how s25d's renderer calls GL.
     """
     tally = CallTally()
-    originals = {
-        name: value for name, value in vars(GLmodule).items() if name.startswith("gl") and callable(value)
-    }
-    for name, function in originals.items():
+    originals = [
+        (module, name, value) for module in (GLmodule, fast)
+        for name, value in vars(module).items() if name.startswith("gl") and callable(value)
+    ]
+    for module, name, function in originals:
         wrap = _counted if call_kind(name) == "state" else _timed
-        setattr(GLmodule, name, wrap(name, function, tally))
+        setattr(module, name, wrap(name, function, tally))
     try:
         yield tally
     finally:
-        for name, function in originals.items():
-            setattr(GLmodule, name, function)
+        for module, name, function in originals:
+            setattr(module, name, function)
 
 
 def wrapper_overhead_s(rounds: int = 20000, counted: bool = False) -> float:

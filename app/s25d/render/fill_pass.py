@@ -19,6 +19,8 @@ import numpy as np
 from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
+from s25d.render.gl import fast
+
 from s25d.render.gl.objects import Buffer, Program, VertexArray
 from s25d.render.frame import FrameGeometry
 from s25d.render.fringe import FLOATS as FRINGE_FLOATS
@@ -138,7 +140,7 @@ class FillPass:
         elif counts:
             sizes = np.array(counts, dtype=np.int32)
             firsts = (fan[0] + np.cumsum(sizes) - sizes).astype(np.int32)
-            GL.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, firsts, sizes, len(sizes))
+            fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, firsts, sizes, len(sizes))
 
     def stencil_union(self, triangles: tuple[int, int]) -> None:
         """Mark every sample under the triangles (a stroke's overlapping pieces) as inside."""
@@ -174,8 +176,8 @@ class FillPass:
         if len(firsts) == 1:
             GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, firsts[0], 4)
         else:
-            GL.glMultiDrawArrays(GL.GL_TRIANGLE_STRIP, np.array(firsts, dtype=np.int32),
-                                 np.full(len(firsts), 4, dtype=np.int32), len(firsts))
+            fast.glMultiDrawArrays(GL.GL_TRIANGLE_STRIP, np.array(firsts, dtype=np.int32),
+                                   np.full(len(firsts), 4, dtype=np.int32), len(firsts))
 
     def release(self) -> None:
         for item in (self.fan_vao, self.cover_vao, self.fringe_vao, self.fan_buffer, self.cover_buffer, self.fringe_buffer):

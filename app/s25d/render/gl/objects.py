@@ -14,6 +14,8 @@ import numpy as np
 from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
+from s25d.render.gl import fast
+
 from s25d.errors import S25DError
 
 LIVE: Counter[str] = Counter()
@@ -48,7 +50,7 @@ class Buffer:
             self.capacity = max(data.nbytes, 2 * self.capacity, 256)
             GL.glBufferData(self.target, self.capacity, None, self.usage)
         if data.nbytes:
-            GL.glBufferSubData(self.target, 0, data.nbytes, data)
+            fast.glBufferSubData(self.target, 0, data.nbytes, data)
 
     def release(self) -> None:
         if self.id:
