@@ -170,8 +170,12 @@ class Rings:
         return Rings(np.asarray(points, dtype=np.float64), np.cumsum(lengths) - lengths, lengths)
 
     def ring_of(self) -> np.ndarray:
-        """The ring index of every point."""
-        return np.repeat(np.arange(len(self.lengths)), self.lengths)
+        """The ring index of every point (computed once: a frame asks each Rings several times;
+        ``points``, ``starts`` and ``lengths`` are not changed after a Rings is made)."""
+        kept = self.__dict__.get("_ring_of")
+        if kept is None:
+            kept = self.__dict__["_ring_of"] = np.repeat(np.arange(len(self.lengths)), self.lengths)
+        return kept
 
     def next_index(self) -> np.ndarray:
         """The index of every point's successor around its ring."""
