@@ -124,11 +124,11 @@ class Interpolator:
         depth = placed[:, 2] if model.spans_depth else model.anchors @ self._blended_rotation(model, weights, yaw)[2]
         key = np.round(depth / (DEPTH_TOLERANCE * model.scale))
         order = np.lexsort((model.part_index, key))
-        by_part = self._tracks_by_part(model)
+        by_part, track_parts = self._tracks_by_part(model)
         normalised = part_weights / np.where(part_total > 0, part_total, 1.0)[:, None]
         fills = (normalised[:, :, None] * model.fills).sum(axis=1).tolist()  # all parts at once
         strongest = np.argmax(normalised, axis=1).tolist()
-        track_share = (track_total / np.where(part_total > 0, part_total, 1.0)[[t.part for t in model.tracks]]).tolist()
+        track_share = (track_total / np.where(part_total > 0, part_total, 1.0)[track_parts]).tolist()
         for p in order.tolist():
             if opacity[p] <= 0.0:
                 continue
@@ -177,12 +177,15 @@ class Interpolator:
             blended += weights[v] * view_rotation(pitch, yaw if model.poles[v] else drawn_yaw)
         return blended
 
-    @staticmethod
-    def _tracks_by_part(model: PreparedModel) -> list[list[int]]:
-        by_part: list[list[int]] = [[] for _ in model.parts]
-        for t, track in enumerate(model.tracks):
-            by_part[track.part].append(t)
-        return by_part
+    def _tracks_by_part(self, model: PreparedModel) -> tuple[list[list[int]], np.ndarray]:
+        """Each part's tracks, and each track's part: once per prepared model, not per frame."""
+        kept = getattr(self, "_by_part", None)
+        if kept is None or kept[0] is not model:
+            by_part: list[list[int]] = [[] for _ in model.parts]
+            for t, track in enumerate(model.tracks):
+                by_part[track.part].append(t)
+            kept = self._by_part = (model, by_part, np.array([t.part for t in model.tracks], dtype=np.int64))
+        return kept[1], kept[2]
 
     @staticmethod
     def _shape(model: PreparedModel, p: int, tracks: list[int], points: np.ndarray, fill: list[float],
