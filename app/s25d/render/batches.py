@@ -97,6 +97,8 @@ def group_parts(parts: list[PartDraw], shadings: list[Shading], margin: float = 
 def grid_ranges(batch: Batch, shaded: ShadedParts) -> list[tuple[int, int]]:
     """The batch's patch ranges, consecutive parts' merged while a draw stays under llvmpipe's
     limit of MAX_TES_VERTICES evaluation vertices (grid.py)."""
+    if len(batch.parts) == 1:
+        return shaded.draws[batch.parts[0].shaded_index]
     ranges: list[tuple[int, int]] = []
     budget = 0
     tes = shaded.tes_vertices

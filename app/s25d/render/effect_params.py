@@ -25,9 +25,16 @@ MAX_CACHED_IMAGES = 32
 
 
 def texture_units(spec: EffectSpec) -> dict[str, int]:
-    """The texture unit of each texture parameter, in schema order."""
+    """The texture unit of each texture parameter, in schema order (worked out once per
+    parameter list: a frame asks for every part that binds an effect's images)."""
+    params = tuple(map(id, spec.parameters))
+    kept = spec.__dict__.get("_texture_units")
+    if kept is not None and kept[0] == params:
+        return kept[1]
     names = [p.name for p in spec.parameters if p.type == "texture"]
-    return {name: FIRST_EFFECT_TEXTURE_UNIT + i for i, name in enumerate(names)}
+    units = {name: FIRST_EFFECT_TEXTURE_UNIT + i for i, name in enumerate(names)}
+    spec.__dict__["_texture_units"] = (params, units)
+    return units
 
 
 def bind_sampler_units(program: Program, spec: EffectSpec) -> None:

@@ -69,31 +69,36 @@ _INVERT_OPS = (GL.GL_KEEP, GL.GL_KEEP, GL.GL_INVERT)
 _ZERO_OPS = (GL.GL_ZERO, GL.GL_ZERO, GL.GL_ZERO)
 
 
+_ALWAYS = (GL.GL_ALWAYS, 0, 0xFF)
+_FRINGE_FUNC = {rule: (GL.GL_EQUAL, 0, (0x01 if rule == "evenodd" else WINDING_BITS) | FRINGE_MARK)
+                for rule in ("evenodd", "nonzero")}
+_COVER_FUNC = {rule: (GL.GL_NOTEQUAL, 0, 0x01 if rule == "evenodd" else WINDING_BITS) for rule in ("evenodd", "nonzero")}
+
+
 def begin_stencil(fill_rule: str, state: StencilState) -> None:
     """State for writing a shape's winding numbers into the stencil (no colour)."""
     if fill_rule == "evenodd":
-        state.set(False, 0x01, (GL.GL_ALWAYS, 0, 0xFF), _INVERT_OPS)
+        state.set(False, 0x01, _ALWAYS, _INVERT_OPS)
     else:
-        state.set(False, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _NONZERO_OPS)
+        state.set(False, 0xFF, _ALWAYS, _NONZERO_OPS)
 
 
 def begin_fringe(fill_rule: str, state: StencilState) -> None:
     """State for the anti-aliasing fringe: colour only where the stencil says outside and no
     fringe of this shape has blended yet (its overlapping quads at sharp corners blend once)."""
-    state.set(True, FRINGE_MARK, (GL.GL_EQUAL, 0, (0x01 if fill_rule == "evenodd" else WINDING_BITS) | FRINGE_MARK),
-              _INVERT_OPS)
+    state.set(True, FRINGE_MARK, _FRINGE_FUNC["evenodd" if fill_rule == "evenodd" else "nonzero"], _INVERT_OPS)
 
 
 def begin_cover(fill_rule: str, state: StencilState) -> None:
     """State for drawing colour where the stencil says inside, zeroing it (fringe marks
     included: the cover rectangle holds the whole fringe) on the way."""
-    state.set(True, 0xFF, (GL.GL_NOTEQUAL, 0, 0x01 if fill_rule == "evenodd" else WINDING_BITS), _ZERO_OPS)
+    state.set(True, 0xFF, _COVER_FUNC["evenodd" if fill_rule == "evenodd" else "nonzero"], _ZERO_OPS)
 
 
 def begin_unclipped(state: StencilState) -> None:
     """State for colour everywhere (the fur strands over a part's fill), the stencil test passing
     always; what it writes is zero, which the stencil holds everywhere between parts."""
-    state.set(True, 0xFF, (GL.GL_ALWAYS, 0, 0xFF), _ZERO_OPS)
+    state.set(True, 0xFF, _ALWAYS, _ZERO_OPS)
 
 
 class FillPass:

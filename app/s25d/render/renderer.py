@@ -85,8 +85,8 @@ class EffectTable:
 
 def texture_units_used(shadings: list[Shading]) -> int:
     """How many texture units (from 0) a frame with these shadings may bind."""
-    textures = [len(texture_units(s.effect)) for s in shadings if s.effect is not None]
-    return FIRST_EFFECT_TEXTURE_UNIT + max(textures, default=0)
+    effects = {id(s.effect): s.effect for s in shadings if s.effect is not None}  # each effect once
+    return FIRST_EFFECT_TEXTURE_UNIT + max((len(texture_units(effect)) for effect in effects.values()), default=0)
 
 
 def _load_registry() -> Iterable[EffectSpec]:
