@@ -87,7 +87,8 @@ void main()
         g.lit[i] = texture(s25d_sphere, n.xy * 0.5 + 0.5);
     }
     g.px_per_unit = s25d_view_from_px.w / s25d_image.x;
-    g.primitive_id = gl_PrimitiveIDIn;
+    // This part's own triangle number, from 0 however it was batched (parts.glsl, record texel 3).
+    g.primitive_id = gl_PrimitiveIDIn - int(s25d_part_texel(part, 3).y);
     g.time = s25d_time;
     effect_geometry(g);
 }

@@ -3,7 +3,8 @@
 //   [0] first segment texel, segment count, first constraint texel, constraint count
 //   [1] bounding rectangle in window pixels (x0, y0, x1, y1)
 //   [2] opacity, depth (model units), half extent (model units), grid cell size (pixels)
-//   [3] fill rule (0 nonzero, 1 even-odd), 0, 0, 0
+//   [3] fill rule (0 nonzero, 1 even-odd), grid triangles the earlier parts of its batch
+//       capture (a geometry pass numbers the part's own from 0), 0, 0
 // A segment is two texels (a.xy, b.xy) (mu_a.xy, mu_b.xy); a constraint point one (p.xy, mu.xy).
 layout(binding = 1) uniform samplerBuffer s25d_samples;
 

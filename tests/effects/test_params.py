@@ -29,6 +29,8 @@ def make_spec(**changes) -> EffectSpec:
 
 def test_a_valid_spec_has_no_problems():
     assert schema_problems(make_spec()) == []
+    geometry = "void effect_geometry(S25DGrid g) {}"
+    assert schema_problems(make_spec(geometry_glsl=geometry, geometry_reach="gain")) == []
 
 
 @pytest.mark.parametrize("changes, problem", [
@@ -49,6 +51,11 @@ def test_a_valid_spec_has_no_problems():
     ({"parameters": [Param("img", "texture", "")]}, "default '' needs a built-in PNG in textures['img']"),
     ({"parameters": [Param("k", "vector", 1)]}, "type 'vector' is not one of"),
     ({"presets": [Preset("p", "P", {"gain": "loud"})]}, "presets.p: params.gain: 'loud' is not a number"),
+    ({"geometry_reach": "gain"}, "geometry_reach 'gain': the effect has no geometry_glsl"),
+    ({"geometry_reach": "count", "geometry_glsl": "void effect_geometry(S25DGrid g) {}"},
+     "geometry_reach 'count' must name a float parameter"),
+    ({"geometry_reach": "size", "geometry_glsl": "void effect_geometry(S25DGrid g) {}"},
+     "geometry_reach 'size' must name a float parameter"),
 ])
 def test_schema_problems_name_the_field(changes, problem):
     problems = schema_problems(make_spec(**changes))

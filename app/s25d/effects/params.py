@@ -193,6 +193,12 @@ def schema_problems(spec: EffectSpec) -> list[str]:
         problems.append("surface_glsl must define vec4 effect_surface(vec4 lit, S25DSurface s)")
     if spec.geometry_glsl and "effect_geometry" not in spec.geometry_glsl:
         problems.append("geometry_glsl must define void effect_geometry(S25DGrid g)")
+    if spec.geometry_reach:
+        reach = next((param for param in spec.parameters if isinstance(param, Param) and param.name == spec.geometry_reach), None)
+        if not spec.geometry_glsl:
+            problems.append(f"geometry_reach {spec.geometry_reach!r}: the effect has no geometry_glsl")
+        elif reach is None or reach.type != "float":
+            problems.append(f"geometry_reach {spec.geometry_reach!r} must name a float parameter (model units)")
     if len(spec.parameters) > MAX_PARAMETERS:
         problems.append(f"parameters: {len(spec.parameters)} declared, at most {MAX_PARAMETERS}")
     seen: set[str] = set()

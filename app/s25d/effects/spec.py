@@ -77,6 +77,11 @@ class EffectSpec:
     source_label: str = ""
     package: str = ""
     glsl_labels: dict[str, str] = field(default_factory=dict)
+    geometry_reach: str = ""
+    """A float parameter (model units) that bounds how far the geometry stage draws from the
+    part it grows on (fur: the strand length). With it, consecutive parts of one material
+    whose rectangles are farther apart than that are drawn as one batch; without, every part
+    of a geometry effect has passes of its own (docs/PLUGINS.md)."""
 
     def param(self, name: str) -> Param:
         for param in self.parameters:

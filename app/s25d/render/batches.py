@@ -5,17 +5,19 @@ order. Consecutive parts whose rectangles are apart (by more than a fringe can r
 cover rectangle: the miter limit, in pixels, plus one) touch disjoint pixels and stencil samples,
 so their stencils can be written by one draw, their fringes by one and their covers by one: the
 order between them cannot show. A batch also needs the same fill rule, the same way of drawing
-(one material with an effect that has no geometry pass, whose per-part pass order would show,
-or one solid colour), no strokes, and ranges that follow each other in the frame's buffers
-(they do: the CPU stage lays parts out in drawing order). On the bunny, 17 parts make 7 to 11
-batches; each batch saves its extra parts' state changes (``docs/PERFORMANCE.md``).
+(one material, or one solid colour), no strokes, and ranges that follow each other in the frame's buffers
+(they do: the CPU stage lays parts out in drawing order). An effect with a geometry pass (fur)
+draws past its parts' outlines: its parts join a batch only when the effect declares how far
+(``EffectSpec.geometry_reach``) and they are that much farther apart; their grid triangles are
+captured together and their strands drawn by one call. On the bunny, 17 parts make 7 to 11
+batches (fur 9 to 12); each batch saves its extra parts' state changes (``docs/PERFORMANCE.md``).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 from s25d.render.frame import PartDraw
-from s25d.render.grid import MAX_TES_VERTICES, ShadedParts
+from s25d.render.grid import MAX_TES_VERTICES, RECORD_TEXELS, ShadedParts
 from s25d.render.materials import Shading
 from s25d.render.strokes import MITER_LIMIT
 
@@ -58,8 +60,26 @@ def _follows(first: tuple[int, int], second: tuple[int, int]) -> bool:
     return first[0] + first[1] == second[0]
 
 
-def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float = APART_PX) -> bool:
-    """Whether ``part`` (next in drawing order) can be drawn with ``batch``."""
+def geometry_margin(shading: Shading, reach_scale: float, reach_extra: float) -> float | None:
+    """How much farther apart than a fringe's reach two parts of a geometry effect must be to be
+    drawn as one batch: the effect's declared reach (``EffectSpec.geometry_reach``, model units,
+    times ``reach_scale`` pixels per unit) plus ``reach_extra`` pixels (a strand's width); None
+    when the effect declares none or no scale is given (then its parts are never batched)."""
+    spec = shading.effect
+    if spec is None or not spec.geometry_reach or reach_scale <= 0.0:
+        return None
+    try:
+        reach = float(shading.values.get(spec.geometry_reach, 0.0))
+    except (TypeError, ValueError):
+        return None
+    return max(reach, 0.0) * reach_scale + reach_extra
+
+
+def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float = APART_PX,
+          reach_scale: float = 0.0, reach_extra: float = 0.0) -> bool:
+    """Whether ``part`` (next in drawing order) can be drawn with ``batch``; ``reach_scale``
+    (pixels per model unit) and ``reach_extra`` let parts of a geometry effect that declares
+    its reach join too (``geometry_margin``)."""
     head, last = batch.parts[0], batch.parts[-1]
     fill = part.fill
     if fill != head.fill or fill == "none" or part.fill_rule != head.fill_rule or head.stroke_cover_first >= 0:
@@ -68,12 +88,17 @@ def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float =
         return False
     if fill == "shaded":
         mine, theirs = shadings[part.view_index], shadings[head.view_index]
-        if mine.effect is None or mine.effect.geometry_glsl or mine.material is None or theirs.material is None:
+        if mine.effect is None or mine.material is None or theirs.material is None:
             return False
         if mine.material.id != theirs.material.id or mine.effect is not theirs.effect:
             return False
         if part.shaded_index != last.shaded_index + 1:
             return False
+        if mine.effect.geometry_glsl:  # its strands reach past the part: only as far as declared
+            extra = geometry_margin(mine, reach_scale, reach_extra)
+            if extra is None:
+                return False
+            margin += extra
     elif part.color is not head.color and part.color.tolist() != head.color.tolist():
         return False
     rect = part.rect_px
@@ -83,15 +108,30 @@ def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float =
     return True
 
 
-def group_parts(parts: list[PartDraw], shadings: list[Shading], margin: float = APART_PX) -> list[Batch]:
+def group_parts(parts: list[PartDraw], shadings: list[Shading], margin: float = APART_PX,
+                reach_scale: float = 0.0, reach_extra: float = 0.0) -> list[Batch]:
     """The frame's parts in drawing order, as batches of consecutive parts (most of one part)."""
     batches: list[Batch] = []
     for part in parts:
-        if batches and joins(batches[-1], part, shadings, margin):
+        if batches and joins(batches[-1], part, shadings, margin, reach_scale, reach_extra):
             batches[-1].parts.append(part)
         else:
             batches.append(Batch([part]))
     return batches
+
+
+def write_triangle_bases(batches: list[Batch], shaded: ShadedParts) -> None:
+    """Into each shaded part's record (texel 3, y: ``shaders/lib/parts.glsl``), how many grid
+    triangles the earlier parts of its batch capture: a geometry pass numbers each part's
+    triangles from 0 however its part is batched, so what it grows per triangle (fur's strands,
+    seeded by that number) does not change when the batches do."""
+    for batch in batches:
+        if len(batch.parts) < 2 or batch.parts[0].fill != "shaded":
+            continue
+        base = 0
+        for part in batch.parts:
+            shaded.texels[part.shaded_index * RECORD_TEXELS + 3, 1] = base
+            base += shaded.triangles[part.shaded_index]
 
 
 def grid_ranges(batch: Batch, shaded: ShadedParts) -> list[tuple[int, int]]:

@@ -17,8 +17,12 @@ from s25d.render.contour import ContourSamples
 from s25d.render.host_block import GridSettings
 
 MAX_TES_VERTICES = 65536
-RECORD_TEXELS = 4  # per part: ranges, rectangle, (opacity, depth, half extent, cell), (fill rule, 0, 0, 0)
-PATCH_DTYPE = np.dtype([("rect", np.float32, 4), ("part", np.int32)])
+RECORD_TEXELS = 4  # per part: ranges, rectangle, (opacity, depth, half extent, cell), (fill rule, triangle base, 0, 0)
+PATCH_DTYPE = np.dtype([("rect", np.float32, 4), ("part", np.int32), ("levels", np.float32, 2)])
+"""One grid patch: its rectangle (pixels), shaded part, and tessellation levels (x, y), which the
+CPU sets (``patch_level``) and the control shader uses as they are: the triangles and evaluation
+vertices counted here are exactly those drawn (the budget of MAX_TES_VERTICES, and a geometry
+pass's triangle numbering, rely on it)."""
 
 
 def part_cell(rect: tuple[float, float, float, float], grid: GridSettings) -> float:
@@ -29,8 +33,8 @@ def part_cell(rect: tuple[float, float, float, float], grid: GridSettings) -> fl
 
 
 def patch_level(width: float, height: float, cell: float, grid: GridSettings) -> tuple[int, int]:
-    """The (x, y) tessellation levels the TCS computes for a patch of this size (kept in step
-    with grid.tesc): each side's length over the part's cell size, clamped to [1, max level]."""
+    """The (x, y) tessellation levels of a patch of this size (the patch buffer hands them to
+    grid.tesc): each side's length over the part's cell size, clamped to [1, max level]."""
     levels = np.ceil(np.array([width, height], np.float32) / np.float32(cell))
     x, y = np.clip(levels, 1, grid.max_level)
     return int(x), int(y)
@@ -162,4 +166,5 @@ def pack_parts(
     patches = np.zeros(len(patch_rects), dtype=PATCH_DTYPE)
     patches["rect"] = patch_rects
     patches["part"] = owner
+    patches["levels"] = levels
     return ShadedParts(texels, patches, draws, samples, triangles, tes)

@@ -22,7 +22,6 @@ from s25d.render.camera import Camera
 from s25d.render.contour import ContourSamples
 from s25d.render.frame import build_frame
 from s25d.render.gl.objects import Buffer
-from s25d.render.grid import RECORD_TEXELS, patch_level
 from s25d.render.host_block import light_state, pack
 from s25d.render.programs import build_program
 from s25d.render.shaded_pass import GRID_STAGES
@@ -69,10 +68,8 @@ def capture_grid(renderer: Renderer, doc: Document, view: ViewAt, camera: Camera
         GL.glEnable(GL.GL_RASTERIZER_DISCARD)
         for index, ranges in enumerate(frame.shaded.draws):
             patches = frame.shaded.patches
-            cell = float(frame.shaded.texels[index * RECORD_TEXELS + 2, 3])
-            rects = patches["rect"][patches["part"] == index]
-            levels = [patch_level(r[2] - r[0], r[3] - r[1], cell, grid) for r in rects]
-            vertices = sum(6 * lx * ly for lx, ly in levels)
+            levels = patches["levels"][patches["part"] == index].astype(np.int64)  # as the control shader uses them
+            vertices = int(sum(6 * lx * ly for lx, ly in levels))
             buffer.upload(np.zeros(vertices * FLOATS_PER_VERTEX, np.float32))
             GL.glBindBufferBase(GL.GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer.id)
             GL.glBeginQuery(GL.GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query)

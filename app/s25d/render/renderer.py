@@ -25,7 +25,7 @@ from s25d.errors import S25DError, ShaderCompileError
 from s25d.model.anchors import view_rotation
 from s25d.model.document import Document
 from s25d.model.view import ViewAt
-from s25d.render.batches import Batch, grid_ranges, group_parts
+from s25d.render.batches import Batch, grid_ranges, group_parts, write_triangle_bases
 from s25d.render.camera import Camera, fit_camera
 from s25d.render.contour import SEGMENT_PX
 from s25d.render.effect_params import FIRST_EFFECT_TEXTURE_UNIT, ImageTextures, set_values, texture_units
@@ -244,6 +244,7 @@ class Renderer:
         rotation = view_rotation(view.pitch, view.yaw)
         lights = light_state(doc, rotation)
         block = pack(rotation, lights, time, scene, grid, k)
+        batches = self._batches(frame, shadings, scene)
         timing.cpu_ms = (_time.perf_counter() - start) * 1e3
 
         saved = SavedState.capture()  # given back in full, even if a pass raises
@@ -270,7 +271,7 @@ class Renderer:
             GL.glViewport(0, 0, scene.width, scene.height)
             self._clear(doc, mode)
             self._begin_state()
-            timing.draw_calls = self._draw_parts(doc, frame, shadings, spheres, mode, progress)
+            timing.draw_calls = self._draw_parts(doc, frame, batches, shadings, spheres, mode, progress)
             self._end_state()
             if target is not None:  # drawn into our own target: copy (resolve, shrink) it out
                 if isinstance(target, MultisampleTarget) or (k == 1 and not is_multisampled(framebuffer)):
@@ -341,8 +342,17 @@ class Renderer:
         GL.glBindVertexArray(0)
         GL.glActiveTexture(GL.GL_TEXTURE0)
 
-    def _draw_parts(self, doc: Document, frame: FrameGeometry, shadings: list[Shading], spheres: dict, mode: Mode,
-                    progress: Callable[[int, int], bool] | None = None) -> int:
+    def _batches(self, frame: FrameGeometry, shadings: list[Shading], scene: Camera) -> list[Batch]:
+        """The frame's parts as batches (render/batches.py), their geometry passes' triangle
+        numbering written into the records before they are uploaded."""
+        if not self.batch_parts:
+            return [Batch([p]) for p in frame.parts]
+        batches = group_parts(frame.parts, shadings, reach_scale=scene.scale, reach_extra=2.0 * STRAND_WIDTH_PX * self._factor)
+        write_triangle_bases(batches, frame.shaded)
+        return batches
+
+    def _draw_parts(self, doc: Document, frame: FrameGeometry, batches: list[Batch], shadings: list[Shading],
+                    spheres: dict, mode: Mode, progress: Callable[[int, int], bool] | None = None) -> int:
         calls = 0
         current_values: dict[int, str] = {}  # program id -> the material whose values it holds
         bound: dict[int, int] = {}  # texture unit -> texture id bound there this frame
@@ -350,7 +360,6 @@ class Renderer:
         self.fill.state.forget()  # the passes set only what changed from here on
         self.shaded.capture.forget()
         self._strand_uniforms: dict[int, tuple[float, int]] = {}
-        batches = group_parts(frame.parts, shadings) if self.batch_parts else [Batch([p]) for p in frame.parts]
         for done, batch in enumerate(batches):
             part = batch.parts[0]  # a batch of several parts has no strokes (batches.joins)
             if part.fill != "none":
@@ -414,8 +423,9 @@ class Renderer:
         begin_cover(part.fill_rule, self.fill.state)
         self._use_with_values(self.shaded.shape_program(spec), spec, material.id, values, current_values)
         self.shaded.bind_grid()  # the samples are still bound from the fringe
-        if spec.geometry_glsl:  # (alone in its batch: the fur pass follows each part's cover)
-            self.shaded.capture.begin(frame.shaded.triangles[part.shaded_index])
+        if spec.geometry_glsl:  # the batch's grid triangles, captured for its geometry pass
+            triangles = frame.shaded.triangles
+            self.shaded.capture.begin(sum([triangles[p.shaded_index] for p in batch.parts]))
         calls = 2 + self.shaded.draw(ranges)
         if spec.geometry_glsl:
             self.shaded.capture.end()
@@ -441,8 +451,8 @@ class Renderer:
         frame: FrameGeometry,
         current_values: dict[int, str],
     ) -> int:
-        """The geometry (fur) pass of a part, over its fill and not clipped by the stencil, from
-        the grid triangles its shape pass captured."""
+        """The geometry (fur) pass of a batch (``part`` its first), over its fills and not clipped
+        by the stencil, from the grid triangles its shape pass captured."""
         program = self.shaded.fur_program(spec)
         self._use_with_values(program, spec, material_id, values, current_values)
         uniforms = (STRAND_WIDTH_PX * self._factor, int(part.fill_rule == "evenodd"))

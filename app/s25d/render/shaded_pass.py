@@ -101,6 +101,7 @@ class ShadedPass:
         stride = PATCH_DTYPE.itemsize
         self.vao.attribute(self.patch_buffer, 0, 4, stride, 0)
         self.vao.attribute(self.patch_buffer, 1, 1, stride, 16, integer=True)
+        self.vao.attribute(self.patch_buffer, 2, 2, stride, 20)  # tessellation levels
         self.capture = GridCapture()
         self._frame_programs: dict[tuple[int, str], Program] = {}
         GL.glBindVertexArray(0)
