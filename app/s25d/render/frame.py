@@ -6,7 +6,7 @@ draw ranges of them. Python loops here run per part or per path, never per verte
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -28,11 +28,11 @@ STENCIL_INSET_PX = 0.5  # target pixels: the fringe covers the contour's half pi
 FLAT_NORMAL = np.array([0.5, 0.5, 1.0, 1.0])  # n = (0, 0, 1) encoded as n * 0.5 + 0.5, opaque
 
 FillKind = Literal["solid", "shaded", "none"]
-NO_COLOR = np.zeros(4)
+NO_COLOR = (0.0, 0.0, 0.0, 0.0)  # premultiplied transparent: a part's colour until it is set
 NO_STROKE = (np.zeros((0, 2)), np.zeros((0, FRINGE_FLOATS)))
 
 
-@dataclass
+@dataclass(slots=True)
 class PartDraw:
     """What the passes draw for one shape, as ranges into the frame's arrays."""
 
@@ -49,8 +49,8 @@ class PartDraw:
     stroke_cover_first: int = -1
     fringe: tuple[int, int] = (0, 0)
     stroke_fringe: tuple[int, int] = (0, 0)
-    color: np.ndarray = field(default_factory=lambda: NO_COLOR)  # replaced, never written in place
-    stroke_color: np.ndarray = field(default_factory=lambda: NO_COLOR)
+    color: np.ndarray | tuple[float, ...] = NO_COLOR  # replaced, never written in place
+    stroke_color: np.ndarray | tuple[float, ...] = NO_COLOR
 
 
 @dataclass
@@ -342,7 +342,10 @@ def build_frame(
     fans_first, _ = builder.add_triangles(outlines.fans)
     for index, (shape, plan) in enumerate(zip(view.shapes, plans)):
         rings = outlines.rings[index]
-        stroke_tris, stroke_fringe_vertices = stroke_geometry(shape, camera, supersampling)
+        if shape.kind == "stroke" or shape.stroke is not None or not all(shape.closed):
+            stroke_tris, stroke_fringe_vertices = stroke_geometry(shape, camera, supersampling)
+        else:  # a closed fill without a stroke (most parts): no stroke geometry to make
+            stroke_tris, stroke_fringe_vertices = NO_STROKE
         if not rings and not len(stroke_tris):
             continue
         rect = outlines.rects[index]
