@@ -120,13 +120,18 @@ def group_parts(parts: list[PartDraw], shadings: list[Shading], margin: float = 
     return batches
 
 
-def write_triangle_bases(batches: list[Batch], shaded: ShadedParts) -> None:
-    """Into each shaded part's record (texel 3, y: ``shaders/lib/parts.glsl``), how many grid
-    triangles the earlier parts of its batch capture: a geometry pass numbers each part's
-    triangles from 0 however its part is batched, so what it grows per triangle (fur's strands,
-    seeded by that number) does not change when the batches do."""
+def write_triangle_bases(batches: list[Batch], shaded: ShadedParts, shadings: list[Shading]) -> None:
+    """Into the record of each shaded part of a geometry effect (texel 3, y:
+    ``shaders/lib/parts.glsl``), how many grid triangles the earlier parts of its batch capture:
+    the geometry pass numbers each part's triangles from 0 however its part is batched, so what
+    it grows per triangle (fur's strands, seeded by that number) does not change when the
+    batches do. (Records hold 0 there from ``pack_parts``: a part alone needs nothing.)"""
     for batch in batches:
-        if len(batch.parts) < 2 or batch.parts[0].fill != "shaded":
+        head = batch.parts[0]
+        if len(batch.parts) < 2 or head.fill != "shaded":
+            continue
+        effect = shadings[head.view_index].effect
+        if effect is None or not effect.geometry_glsl:
             continue
         base = 0
         for part in batch.parts:

@@ -348,7 +348,7 @@ class Renderer:
         if not self.batch_parts:
             return [Batch([p]) for p in frame.parts]
         batches = group_parts(frame.parts, shadings, reach_scale=scene.scale, reach_extra=2.0 * STRAND_WIDTH_PX * self._factor)
-        write_triangle_bases(batches, frame.shaded)
+        write_triangle_bases(batches, frame.shaded, shadings)
         return batches
 
     def _draw_parts(self, doc: Document, frame: FrameGeometry, batches: list[Batch], shadings: list[Shading],
