@@ -3,9 +3,6 @@
 // the longest side), one level per direction so that cells stay square, clamped to
 // [1, GL_MAX_TESS_GEN_LEVEL]: computed on the CPU (s25d.render.grid.patch_level) and given
 // with the patch, so that the triangles drawn are exactly the ones the CPU counts.
-#include "lib/host.glsl"
-#include "lib/parts.glsl"
-
 layout(vertices = 1) out;
 
 in vec4 vc_rect[];
