@@ -55,6 +55,7 @@ class Interpolator:
         self._model: PreparedModel | None = None
         self._weights: ViewWeights | None = None
         self._parts: PartCache = {}
+        self._by_part: tuple[PreparedModel, list[list[int]], np.ndarray] | None = None  # see _tracks_by_part
 
     @property
     def doc(self) -> Document:
@@ -179,7 +180,7 @@ class Interpolator:
 
     def _tracks_by_part(self, model: PreparedModel) -> tuple[list[list[int]], np.ndarray]:
         """Each part's tracks, and each track's part: once per prepared model, not per frame."""
-        kept = getattr(self, "_by_part", None)
+        kept = self._by_part
         if kept is None or kept[0] is not model:
             by_part: list[list[int]] = [[] for _ in model.parts]
             for t, track in enumerate(model.tracks):

@@ -34,10 +34,6 @@ def start_fractions(tables: np.ndarray, turn: np.ndarray, alpha0: np.ndarray, ta
     return tables[rows, cell] * (1.0 - frac) + tables[rows, cell + 1] * frac
 
 
-def roll_angle(pitch: float, drawn_yaw: float, yaw: float) -> float:
-    return pole_roll_angle(pitch, drawn_yaw, yaw)
-
-
 def correction_yaws() -> np.ndarray:
     return np.linspace(-180.0, 180.0, CORRECTION_STEPS + 1)
 
@@ -60,7 +56,7 @@ def correction_table(dense: np.ndarray, table: np.ndarray, turn: float, alpha0: 
     outlines do not flip.
     """
     yaws = correction_yaws()[:-1]
-    phis = np.array([roll_angle(pitch, drawn_yaw, yaw) for yaw in yaws])
+    phis = np.array([pole_roll_angle(pitch, drawn_yaw, yaw) for yaw in yaws])
     k = len(yaws)
     starts = start_fractions(np.broadcast_to(table, (k, len(table))), np.full(k, turn), np.full(k, alpha0),
                              np.full(k, target), phis)

@@ -71,13 +71,13 @@ class ViewWeights:
         self._owners = np.tile(np.array(owners), 3)
         self._delaunay = Delaunay(self._points)
         self._simplices = self._delaunay.simplices
-        self._inverse, self._origin = self._barycentric_maps(self._points[self._simplices])
-        # The same maps as plain floats, per triangle (m00, m01, m10, m11, cx, cy, owners of
-        # a, b, c): a query is a few dozen float operations, where numpy calls on arrays this
-        # small cost more (and far more when a frame finds numpy's code out of the cache).
+        inverses, origins = self._barycentric_maps(self._points[self._simplices])
+        # The maps as plain floats, per triangle (m00, m01, m10, m11, cx, cy, owners of a, b, c):
+        # a query is a few dozen float operations, where numpy calls on arrays this small cost
+        # more (and far more when a frame finds numpy's code out of the cache).
         self._rows = [
             (*(float(v) for v in inverse.ravel()), float(origin[0]), float(origin[1]), *(int(o) for o in owners))
-            for inverse, origin, owners in zip(self._inverse, self._origin, self._owners[self._simplices])
+            for inverse, origin, owners in zip(inverses, origins, self._owners[self._simplices])
         ]
         self._last = 0  # the triangle of the last query: an orbit usually stays in it
         hull = self._delaunay.convex_hull

@@ -32,10 +32,7 @@ class Batch:
 
     @property
     def fan(self) -> tuple[int, int]:
-        parts = self.parts
-        if len(parts) == 1:
-            return parts[0].fan
-        return parts[0].fan[0], sum([part.fan[1] for part in parts])
+        return _joined([part.fan for part in self.parts])
 
     @property
     def fan_counts(self) -> tuple[int, ...]:
@@ -46,10 +43,14 @@ class Batch:
 
     @property
     def fringe(self) -> tuple[int, int]:
-        parts = self.parts
-        if len(parts) == 1:
-            return parts[0].fringe
-        return parts[0].fringe[0], sum([part.fringe[1] for part in parts])
+        return _joined([part.fringe for part in self.parts])
+
+
+def _joined(ranges: list[tuple[int, int]]) -> tuple[int, int]:
+    """One (first, count) range over consecutive ranges (a batch's parts follow each other)."""
+    if len(ranges) == 1:
+        return ranges[0]
+    return ranges[0][0], sum([count for _, count in ranges])
 
 
 def _apart(a: tuple[float, float, float, float], b: tuple[float, float, float, float], margin: float) -> bool:
