@@ -20,7 +20,7 @@ import numpy as np
 
 import s25d
 from s25d.bench import scenarios
-from s25d.bench.machine import BenchError, describe_machine, load_average, pin_llvmpipe_threads
+from s25d.bench.machine import BenchError, describe_machine, load_average, pin_driver_thread, pin_llvmpipe_threads
 from s25d.errors import S25DError
 from s25d.model.document import Document
 
@@ -45,6 +45,7 @@ class BenchOptions:
     warmup: int | None = None
     samples: int | None = None
     threads: int | None = None
+    gl_thread: bool | None = None  # Mesa's driver thread; None: as the environment says (default on)
     profile: int | None = None
     sweeps: bool = True
     repeat: int = 1
@@ -54,6 +55,13 @@ class BenchOptions:
 
     def profile_frames(self) -> int:
         return self.profile if self.profile is not None else max(1, min(20, self.frames // 3))
+
+
+def driver_thread_label(machine: Any) -> str:
+    """How the report names the driver-thread setting."""
+    if "mesa" not in f"{machine.gl_vendor} {machine.gl_version}".lower():
+        return "not a Mesa driver (ignored)"
+    return "on (GL calls return at once; the driver works on its own thread)" if machine.gl_thread else "off (the driver works inside each GL call)"
 
 
 def default_model() -> str:
@@ -76,6 +84,7 @@ class BenchSession:
         self.options = options
         self.log = log
         self.lp_threads = pin_llvmpipe_threads(options.threads)
+        pin_driver_thread(options.gl_thread)
         self.context = headless_context()
         self.machine = describe_machine(self.lp_threads)
         self.effects = load_effects()
@@ -342,6 +351,7 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
         machine = session.machine
         log(f"renderer: {machine.renderer} / OpenGL {machine.gl_version}")
         log(f"LP_NUM_THREADS={machine.lp_num_threads} (cores: {machine.cores}; {machine.cpu})")
+        log(f"driver thread (mesa_glthread): {driver_thread_label(machine)}")
         log(f"load average at start: {load_start[0]:.2f} {load_start[1]:.2f} {load_start[2]:.2f}")
         if machine.gl_debug:
             log("warning: S25D_GL_DEBUG is on: GL error checking slows every call; figures are pessimistic")

@@ -46,6 +46,19 @@ def pin_llvmpipe_threads(threads: int | None) -> int:
     return count
 
 
+def pin_driver_thread(on: bool | None) -> bool:
+    """Ask for Mesa's driver thread or not (None: as the environment says, default on) before a
+    GL context exists; return whether it is asked. BenchError once a context exists."""
+    from s25d.render import context
+    from s25d.render.gl.platform import driver_thread_asked, set_driver_thread
+
+    if context._shared is not None:  # noqa: SLF001 - as for LP_NUM_THREADS
+        if on is None or on == driver_thread_asked():
+            return driver_thread_asked()
+        raise BenchError("the driver thread must be chosen before the GL context exists; run the benchmark in a fresh process")
+    return set_driver_thread(on)
+
+
 def is_software_renderer(renderer: str) -> bool:
     """Whether GL_RENDERER names a CPU rasteriser, whose GL_TIME_ELAPSED queries mean nothing."""
     name = renderer.lower()
@@ -96,6 +109,7 @@ class Machine:
     software_renderer: bool
     lp_num_threads: int
     gl_debug: bool
+    gl_thread: bool = False  # Mesa's driver thread running (or, where threads cannot be listed, asked for)
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -105,7 +119,7 @@ def describe_machine(lp_threads: int) -> Machine:
     """Describe the host and the current GL context (which must be current)."""
     from OpenGL import GL
 
-    from s25d.render.gl.platform import gl_debug_enabled
+    from s25d.render.gl.platform import driver_thread_asked, driver_thread_running, gl_debug_enabled
 
     renderer = GL.glGetString(GL.GL_RENDERER).decode()
     return Machine(
@@ -120,4 +134,5 @@ def describe_machine(lp_threads: int) -> Machine:
         software_renderer=is_software_renderer(renderer),
         lp_num_threads=lp_threads,
         gl_debug=gl_debug_enabled(),
+        gl_thread=running if (running := driver_thread_running()) is not None else driver_thread_asked(),
     )

@@ -69,6 +69,7 @@ def markdown_tables(report: dict) -> str:
         f"Model `{Path(report['model']).name}` ({report['fill_parts']} fill parts), {report['size'][0]}×{report['size'][1]},"
         f" anti-aliasing {report['antialias']}, median of {report['frames']} frames after {report['warmup_frames']} warm-up frames.",
         f"Renderer: `{machine['renderer']}`, OpenGL `{machine['gl_version']}`; LP_NUM_THREADS={machine['lp_num_threads']};"
+        f" driver thread (mesa_glthread) {'on' if machine.get('gl_thread') else 'off'};"
         f" {machine['cores']} cores ({machine['cpu']}); load average {report['load_average']['start'][0]:.2f} at start,"
         f" {report['load_average']['end'][0]:.2f} at end.",
         "",

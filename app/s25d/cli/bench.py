@@ -30,6 +30,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--samples", type=samples_count, default=None, metavar="S",
                         help="supersampling samples per pixel: 1, 4, 9 or 16 (default: the renderer's default quality)")
     parser.add_argument("--threads", type=int_in(1), default=None, metavar="N", help="LP_NUM_THREADS for Mesa llvmpipe (default: the core count)")
+    parser.add_argument("--gl-thread", choices=("on", "off"), default=None,
+                        help="Mesa's driver thread (mesa_glthread): GL calls return at once and the driver works on "
+                             "its own thread (default: on, unless the environment sets mesa_glthread)")
     parser.add_argument("--repeat", type=int, default=1, metavar="R",
                         help="time each figure R times (a full orbit each) and keep the lowest median: "
                              "on a shared machine, the run least disturbed by other processes (default 1)")
@@ -52,7 +55,8 @@ def run(args: argparse.Namespace) -> int:
     width, height = args.size
     options = BenchOptions(
         model=args.model, width=width, height=height, frames=args.frames, warmup=args.warmup,
-        samples=args.samples, threads=args.threads, sweeps=not args.no_sweeps, repeat=args.repeat,
+        samples=args.samples, threads=args.threads,
+        gl_thread=None if args.gl_thread is None else args.gl_thread == "on", sweeps=not args.no_sweeps, repeat=args.repeat,
     )
     report = run_benchmark(options, log)
     for line in summary_lines(report):

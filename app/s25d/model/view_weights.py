@@ -130,7 +130,7 @@ class ViewWeights:
             weights[self._single] = 1.0
             return weights
         yaw = wrap_yaw(float(yaw))
-        pitch = float(np.clip(pitch, -90.0, 90.0))
+        pitch = min(max(float(pitch), -90.0), 90.0)  # np.clip of a float costs ~10 us, more after glFinish
         if self._ring is not None:
             return self._ring_weights(yaw, weights)
         found = self._triangle(yaw, pitch)
