@@ -47,6 +47,8 @@ def test_bench_json_reports_every_field():
     machine = report["machine"]
     assert machine["lp_num_threads"] == 2 and machine["software_renderer"] is True
     assert "llvmpipe" in machine["renderer"].lower()
+    assert machine["gl_thread"] is (env.get("mesa_glthread", "true") == "true"), "Mesa's driver thread: on unless told"
+    assert "driver thread (mesa_glthread): " in result.stderr
     assert report["size"] == [320, 240] and report["frames"] == 3 and report["fill_parts"] >= 17
     assert {row["effect"] for row in report["effects"]} >= BUILTIN_EFFECTS
     for row in report["effects"]:

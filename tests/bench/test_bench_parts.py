@@ -106,3 +106,14 @@ def test_targets_judge_fur_apart_and_the_shaded_ratio():
                   machine={"renderer": "llvmpipe", "gl_version": "4.5", "lp_num_threads": 2, "cores": 2, "cpu": "x"})
     tables = markdown_tables(report)
     assert "| s25d.fur | 16.0 |" in tables and "| 17 | 31.0 (32.3) |" in tables and "**no**" in tables
+
+
+@pytest.mark.gl
+def test_the_driver_thread_is_chosen_before_the_context_or_not_at_all(gl):
+    from s25d.bench.machine import BenchError, pin_driver_thread
+    from s25d.render.gl.platform import driver_thread_asked
+
+    asked = driver_thread_asked()  # this test process already holds a context
+    assert pin_driver_thread(None) is asked and pin_driver_thread(asked) is asked
+    with pytest.raises(BenchError, match="before the GL context exists"):
+        pin_driver_thread(not asked)
