@@ -113,7 +113,7 @@ class Interpolator:
         part_weights = model.holds * weights
         part_total = part_weights.sum(axis=1)
         presence = (model.visible * weights).sum(axis=1)
-        opacity = np.clip((presence - (APPEAR_THRESHOLD - FADE)) / (2.0 * FADE), 0.0, 1.0)
+        opacity = np.minimum(np.maximum((presence - (APPEAR_THRESHOLD - FADE)) / (2.0 * FADE), 0.0), 1.0)
         track_weights = model.track_holds * weights
         track_total = track_weights.sum(axis=1)
         track_weights = track_weights / np.where(track_total > 0, track_total, 1.0)[:, None]

@@ -178,7 +178,7 @@ def contour_samples_many(
         first += n
     ring_flips = np.concatenate(pieces) if pieces else np.zeros(0, dtype=bool)
     normals = rings.vertex_normals(ring_flips)
-    segments = np.hstack([rings.points, rings.following(rings.points), normals, rings.following(normals)])
+    segments = np.concatenate([rings.points, rings.following(rings.points), normals, rings.following(normals)], axis=1)
     rows = np.bincount(owner, weights=counts, minlength=len(shapes)).astype(np.int64) if len(owner) else np.zeros(len(shapes), np.int64)
     per_shape = split_rows(segments, rows)
     per_constraints = constraint_points_many(shapes, camera, constraint_step_px)

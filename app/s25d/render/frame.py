@@ -71,11 +71,17 @@ def premultiplied(color: tuple[float, ...], opacity: float) -> np.ndarray:
     return np.array([r * a, g * a, b * a, a], dtype=np.float64)
 
 
-def quad_strip(rect: tuple[float, float, float, float], color: np.ndarray) -> np.ndarray:
-    """Four vertices (x, y, r, g, b, a) of a rectangle as a triangle strip."""
-    x0, y0, x1, y1 = rect
-    corners = np.array([[x0, y0], [x1, y0], [x0, y1], [x1, y1]])
-    return np.hstack([corners, np.tile(color, (4, 1))])
+def quad_strips(rects: list[tuple[float, float, float, float]], colors: list) -> np.ndarray:
+    """Four vertices (x, y, r, g, b, a) of each rectangle with its colour, as a triangle strip
+    each: (4 * len(rects), 6), built in one go (a frame's covers)."""
+    out = np.empty((len(rects), 4, 6))
+    if not rects:
+        return out.reshape(0, 6)
+    box = np.array(rects, dtype=np.float64)
+    out[:, :, 0] = box[:, [0, 2, 0, 2]]  # strip order: (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+    out[:, :, 1] = box[:, [1, 1, 3, 3]]
+    out[:, :, 2:] = np.array(colors, dtype=np.float64).reshape(len(rects), 1, 4)
+    return out.reshape(-1, 6)
 
 
 def rect_of(rings: list[np.ndarray], margin: float) -> tuple[float, float, float, float]:
@@ -91,7 +97,8 @@ class FrameBuilder:
     def __init__(self) -> None:
         self.fans: list[np.ndarray] = []
         self.fan_count = 0
-        self.covers: list[np.ndarray] = []
+        self.cover_rects: list[tuple[float, float, float, float]] = []
+        self.cover_colors: list = []
         self.cover_count = 0
         self.fringes: list[np.ndarray] = []
         self.fringe_count = 0
@@ -110,13 +117,14 @@ class FrameBuilder:
 
     def add_cover(self, rect: tuple[float, float, float, float], color: np.ndarray) -> int:
         first = self.cover_count
-        self.covers.append(quad_strip(rect, color))
+        self.cover_rects.append(rect)  # built all at once by geometry(): quad_strips
+        self.cover_colors.append(color)
         self.cover_count += 4
         return first
 
     def geometry(self, parts: list[PartDraw], shaded: ShadedParts) -> FrameGeometry:
         fans = np.vstack(self.fans).astype(np.float32) if self.fans else np.zeros((0, 2), np.float32)
-        covers = np.vstack(self.covers).astype(np.float32) if self.covers else np.zeros((0, 6), np.float32)
+        covers = quad_strips(self.cover_rects, self.cover_colors).astype(np.float32)
         fringes = np.vstack(self.fringes).astype(np.float32) if self.fringes else np.zeros((0, FRINGE_FLOATS), np.float32)
         return FrameGeometry(parts, fans, covers, fringes, shaded)
 

@@ -10,6 +10,8 @@ contour, anti-aliasing fringe, cover (solid quad or tessellated grid), fur stran
 """
 from __future__ import annotations
 
+import math
+
 import time as _time
 from dataclasses import dataclass
 from collections.abc import Callable
@@ -231,7 +233,7 @@ class Renderer:
         drawn to the end (``glFinish``), it may process UI events (the caller then makes this
         renderer's context current again) and returns False to stop: RenderCancelled is raised,
         the GL state given back as always."""
-        if not all(np.isfinite((view.pitch, view.yaw, time))):
+        if not (math.isfinite(view.pitch) and math.isfinite(view.yaw) and math.isfinite(time)):
             raise ValueError(f"view ({view.pitch}, {view.yaw}) at time {time}: orientation and time must be finite")
         timing = FrameTiming()
         start = _time.perf_counter()
