@@ -117,3 +117,31 @@ def test_the_driver_thread_is_chosen_before_the_context_or_not_at_all(gl):
     assert pin_driver_thread(None) is asked and pin_driver_thread(asked) is asked
     with pytest.raises(BenchError, match="before the GL context exists"):
         pin_driver_thread(not asked)
+
+
+def test_repeats_are_passes_over_the_whole_table_and_each_figure_keeps_its_best(monkeypatch):
+    from s25d.bench.frames import CpuSplit, FrameTimes
+    from s25d.bench.harness import BenchOptions, BenchSession
+    from s25d.errors import S25DError
+
+    session = object.__new__(BenchSession)  # no GL: the attempts are stand-ins
+    session.options, session._scenario_index = BenchOptions(repeat=3), 0
+    order = []
+    slow = {("b", 0): 9.0, ("a", 1): 7.0}  # a slow minute in the first pass for b, the second for a
+
+    def attempt(doc, camera, phase, index):  # noqa: ANN001
+        order.append((doc, index))
+        if doc == "c":
+            raise S25DError("c: broken effect")
+        ms = slow.get((doc, index), 5.0 + index * 0.1)
+        times, split = FrameTimes(total=[ms] * 3), CpuSplit()
+        split.cpu_part_thread = [ms / 2]
+        return times, split, 0.5
+
+    monkeypatch.setattr(BenchSession, "_attempt", lambda self, *args: attempt(*args))
+    rows = session.time_passes([("a", None), ("b", None), ("c", None)])
+    assert order == [("a", 0), ("b", 0), ("c", 0), ("a", 1), ("b", 1), ("a", 2), ("b", 2)]
+    assert rows[0]["attempts_frame_ms"] == [5.0, 7.0, 5.2] and rows[0]["frame_ms"] == 5.0
+    assert rows[1]["attempts_frame_ms"] == [9.0, 5.1, 5.2] and rows[1]["frame_ms"] == 5.1
+    assert rows[1]["cpu"]["cpu_part_thread_ms"] == 2.55, "the least disturbed split is kept"
+    assert rows[2] == {"error": "c: broken effect"}

@@ -1,7 +1,8 @@
 """Where the CPU time of a frame goes: time spent inside GL calls, by kind, and the rest.
 
-llvmpipe runs the vertex, tessellation and geometry stages inside the draw call, on the
-calling thread, so the wall time of ``Renderer.render`` mixes three things: our Python
+Without Mesa's driver thread, llvmpipe runs the vertex, tessellation and geometry stages inside
+the draw call, on the calling thread (with it, the default, a draw call only queues the draw and
+those stages run on the driver thread), so the wall time of ``Renderer.render`` mixes three things: our Python
 (interpolation aside, the contour stage and the code that issues GL calls), uploads, and
 the driver's geometry work. To split them without help from the renderer, a few extra
 frames are run with every draw and upload function of ``OpenGL.GL`` wrapped by a timer: the

@@ -115,20 +115,61 @@ class BenchSession:
         return dataclasses.replace(camera, scale=camera.scale * zoom) if zoom != 1.0 else camera
 
     def time_scenario(self, doc: Document, camera: Any) -> dict:
-        """Warm-up, timed and profiled frames of ``doc`` orbiting; the summary as a dict."""
+        """Warm-up, timed and profiled frames of ``doc`` orbiting, ``--repeat`` attempts one after
+        the other; the summary as a dict (the tables with targets use ``time_passes``)."""
+        return self.time_passes([(doc, camera)])[0]
+
+    def time_passes(self, items: list[tuple[Document, Any]], on_pass: Callable[[int], None] | None = None) -> list[dict]:
+        """Each (document, camera) of a table timed ``--repeat`` times, in that many passes over
+        the whole table: a slow minute of a shared machine then spoils one attempt of several
+        figures, not every attempt of one, and each figure keeps its least disturbed attempt.
+        A failing item's row holds ``error`` (S25DError); the others still run."""
+        from s25d.bench.frames import median
+
+        phases = []
+        for _ in items:
+            phases.append((self._scenario_index * GOLDEN) % 1.0)
+            self._scenario_index += 1
+        results: list[list] = [[] for _ in items]
+        errors: dict[int, str] = {}
+        for attempt in range(self.options.repeat):
+            if on_pass is not None:
+                on_pass(attempt)
+            for index, (doc, camera) in enumerate(items):
+                if index in errors:
+                    continue
+                try:
+                    results[index].append(self._attempt(doc, camera, phases[index], attempt))
+                except S25DError as error:
+                    errors[index] = str(error).splitlines()[0]
+        rows = []
+        for index, attempts in enumerate(results):
+            if index in errors:
+                rows.append({"error": errors[index]})
+                continue
+            best = min((times for times, _, _ in attempts), key=lambda times: median(times.total))
+            split = min((one for _, one, _ in attempts), key=lambda one: median(one.cpu_part_thread))
+            rows.append({
+                **best.summary(),
+                "attempts_frame_ms": [round(median(times.total), 3) for times, _, _ in attempts],
+                "cpu": split.summary(),
+                "drawn_fraction": attempts[-1][2],
+            })
+        return rows
+
+    def _attempt(self, doc: Document, camera: Any, phase: float, attempt: int) -> tuple[Any, Any, float]:
+        """One attempt of a figure: warm-up frames, a full orbit of timed frames (shifted a little
+        per attempt: no angle repeats), then the profiled frames (the same ones every attempt);
+        with the share of drawn pixels of its last frame."""
         from OpenGL import GL
 
-        from s25d.bench.frames import median, profile_frames, run_frames
+        from s25d.bench.frames import profile_frames, run_frames
         from s25d.model.interpolate import interpolate_view
 
         opts = self.options
-        warmup, frames, profiled, repeat = opts.warmup_frames(), opts.frames, opts.profile_frames(), opts.repeat
-        phase = (self._scenario_index * GOLDEN) % 1.0
-        self._scenario_index += 1
-        # Warm-up, then each attempt a full orbit of its own (shifted a little: no angle repeats), then profiling.
-        angles = list(scenarios.orbit(warmup, phase + 0.5))
-        for attempt in range(repeat):
-            angles += list(scenarios.orbit(frames, phase + attempt * ATTEMPT_SHIFT_TURNS))
+        warmup, frames, profiled = opts.warmup_frames(), opts.frames, opts.profile_frames()
+        angles = list(scenarios.orbit(warmup, phase + 0.5 + attempt * ATTEMPT_SHIFT_TURNS))
+        angles += list(scenarios.orbit(frames, phase + attempt * ATTEMPT_SHIFT_TURNS))
         angles += list(scenarios.orbit(profiled, phase + 0.25))
         renderer, target, gpu = self.renderer, self.target, self.gpu_timer
 
@@ -155,24 +196,9 @@ class BenchSession:
             interpolate_s, render_s = render(index)
             return interpolate_s, render_s, renderer_stages(renderer)
 
-        attempts, splits = [], []
-        for attempt in range(repeat):
-            if attempt == 0:
-                attempts.append(run_frames(timed_frame, warmup, frames))
-            else:
-                attempts.append(run_frames(timed_frame, 0, frames, start=warmup + attempt * frames))
-            # The same profiled frames after each attempt; the least disturbed split is kept,
-            # as the least disturbed timing is: on this kind of machine whole seconds run slow.
-            splits.append(profile_frames(profiled_frame, warmup + repeat * frames, profiled, self.wrapper_overhead_s,
-                                         self.counter_overhead_s))
-        best = min(attempts, key=lambda times: median(times.total))
-        split = min(splits, key=lambda one: median(one.cpu_part_thread))
-        return {
-            **best.summary(),
-            "attempts_frame_ms": [round(median(times.total), 3) for times in attempts],
-            "cpu": split.summary(),
-            "drawn_fraction": self.drawn_fraction(doc),
-        }
+        times = run_frames(timed_frame, warmup, frames)
+        split = profile_frames(profiled_frame, warmup + frames, profiled, self.wrapper_overhead_s, self.counter_overhead_s)
+        return times, split, self.drawn_fraction(doc)
 
     def drawn_fraction(self, doc: Document) -> float:
         """The share of pixels of the last frame that differ from the background: a guard
@@ -216,12 +242,22 @@ def _guarded(label: str, log: Log, measure: Callable[[], dict]) -> dict:
         return {"error": str(error).splitlines()[0]}
 
 
+def _pass_logger(session: BenchSession, log: Log) -> Callable[[int], None] | None:
+    repeat = session.options.repeat
+    return (lambda attempt: log(f"  pass {attempt + 1} of {repeat}")) if repeat > 1 else None
+
+
 def bench_effects(session: BenchSession, doc: Document, camera: Any, log: Log) -> list[dict]:
-    """Table I (a): every fill part with one effect's default material, per effect."""
+    """Table I (a): every fill part with one effect's default material, per effect (``--repeat``
+    passes over all effects)."""
+    specs = session.effects.all()
+    measured = session.time_passes([(scenarios.with_effect_everywhere(doc, spec), camera) for spec in specs],
+                                   _pass_logger(session, log))
     rows = []
-    for spec in session.effects.all():
-        row = {"effect": spec.id, "name": spec.name}
-        row.update(_guarded(spec.id, log, lambda: session.time_scenario(scenarios.with_effect_everywhere(doc, spec), camera)))
+    for spec, figures in zip(specs, measured):
+        row = {"effect": spec.id, "name": spec.name, **figures}
+        if "error" in figures:
+            log(f"  {spec.id}: failed: {figures['error']}")
         log(format_row(spec.id, row))
         rows.append(row)
     return rows
@@ -237,10 +273,13 @@ def bench_shaded_counts(session: BenchSession, doc: Document, camera: Any, log: 
         rows = []
         if not specs:
             log(f"  ({mix}: no such effect installed)")
-        for count in scenarios.shaded_counts(doc) if specs else []:
-            variant = scenarios.with_shaded_parts(doc, specs, count)
-            row = {"shaded": count}
-            row.update(_guarded(f"{mix} {count}", log, lambda: session.time_scenario(variant, camera)))
+        counts = scenarios.shaded_counts(doc) if specs else []
+        measured = session.time_passes([(scenarios.with_shaded_parts(doc, specs, count), camera) for count in counts],
+                                       _pass_logger(session, log)) if counts else []
+        for count, figures in zip(counts, measured):
+            row = {"shaded": count, **figures}
+            if "error" in figures:
+                log(f"  {mix} {count}: failed: {figures['error']}")
             log(format_row(f"{mix}: {count} shaded", row))
             rows.append(row)
         result[mix] = rows

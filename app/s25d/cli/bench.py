@@ -34,8 +34,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="Mesa's driver thread (mesa_glthread): GL calls return at once and the driver works on "
                              "its own thread (default: on, unless the environment sets mesa_glthread)")
     parser.add_argument("--repeat", type=int, default=1, metavar="R",
-                        help="time each figure R times (a full orbit each) and keep the lowest median: "
-                             "on a shared machine, the run least disturbed by other processes (default 1)")
+                        help="time each figure R times (a full orbit each; the tables in R passes) and keep the "
+                             "lowest median: on a shared machine, the run least disturbed by other processes (default 1)")
     parser.add_argument("--no-sweeps", action="store_true", help="skip the scaling sweeps")
     parser.add_argument("--json", nargs="?", const="-", default=None, metavar="OUT", help="write the report as JSON to OUT (stdout when no OUT)")
     parser.add_argument("--markdown", default=None, metavar="OUT", help="also write the tables as Markdown to OUT")
