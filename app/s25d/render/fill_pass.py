@@ -143,9 +143,11 @@ class FillPass:
         elif len(counts) == 1:
             GL.glDrawArrays(GL.GL_TRIANGLE_FAN, fan[0], counts[0])
         elif counts:
-            sizes = np.array(counts, dtype=np.int32)
-            firsts = (fan[0] + np.cumsum(sizes) - sizes).astype(np.int32)
-            fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, firsts, sizes, len(sizes))
+            firsts, at = [], fan[0]  # a few fans: plain ints, no numpy calls
+            for size in counts:
+                firsts.append(at)
+                at += size
+            fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, firsts, counts, len(counts))
 
     def stencil_union(self, triangles: tuple[int, int]) -> None:
         """Mark every sample under the triangles (a stroke's overlapping pieces) as inside."""
@@ -181,8 +183,7 @@ class FillPass:
         if len(firsts) == 1:
             GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, firsts[0], 4)
         else:
-            fast.glMultiDrawArrays(GL.GL_TRIANGLE_STRIP, np.array(firsts, dtype=np.int32),
-                                   np.full(len(firsts), 4, dtype=np.int32), len(firsts))
+            fast.glMultiDrawArrays(GL.GL_TRIANGLE_STRIP, firsts, [4] * len(firsts), len(firsts))
 
     def release(self) -> None:
         for item in (self.fan_vao, self.cover_vao, self.fringe_vao, self.fan_buffer, self.cover_buffer, self.fringe_buffer):

@@ -13,6 +13,7 @@ The entry points are looked up on first use, from the context current then (GL 1
 from __future__ import annotations
 
 import ctypes
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -41,10 +42,16 @@ def glBufferSubData(target: int, offset: int, size: int, data: np.ndarray) -> No
     _entry("glBufferSubData", _BUFFER_SUB_DATA)(target, offset, size, data.ctypes.data)  # type: ignore[operator]
 
 
-def glMultiDrawArrays(mode: int, first: np.ndarray, count: np.ndarray, drawcount: int) -> None:
-    """``glMultiDrawArrays`` of int32 ``first`` and ``count`` arrays (``drawcount`` of each)."""
-    first = np.ascontiguousarray(first, dtype=np.int32)
-    count = np.ascontiguousarray(count, dtype=np.int32)
+def glMultiDrawArrays(mode: int, first: np.ndarray | Sequence[int], count: np.ndarray | Sequence[int], drawcount: int) -> None:
+    """``glMultiDrawArrays`` of ``first`` and ``count`` (``drawcount`` of each): int32 arrays, or
+    lists of ints (a frame's few ranges: copied into C arrays, no numpy call)."""
     if len(first) < drawcount or len(count) < drawcount:
         raise ValueError("glMultiDrawArrays: fewer firsts or counts than drawcount")
-    _entry("glMultiDrawArrays", _MULTI_DRAW_ARRAYS)(mode, first.ctypes.data, count.ctypes.data, drawcount)  # type: ignore[operator]
+    function = _entry("glMultiDrawArrays", _MULTI_DRAW_ARRAYS)
+    if isinstance(first, np.ndarray) or isinstance(count, np.ndarray):
+        first = np.ascontiguousarray(first, dtype=np.int32)
+        count = np.ascontiguousarray(count, dtype=np.int32)
+        function(mode, first.ctypes.data, count.ctypes.data, drawcount)  # type: ignore[operator]
+        return
+    ints = ctypes.c_int * drawcount
+    function(mode, ints(*first[:drawcount]), ints(*count[:drawcount]), drawcount)  # type: ignore[operator]
