@@ -79,6 +79,7 @@ def test_gl_calls_are_timed_by_kind_and_restored(gl):
     assert tally.calls["upload"] == 1 and tally.calls["draw"] == 1 and tally.calls["state"] == 2
     assert tally.seconds["upload"] > 0.0 and tally.thread_seconds["upload"] > 0.0
     assert call_kind("glMultiDrawArraysIndirect") == "draw" and call_kind("glUniform1f") == "state"
+    assert call_kind("glClear") == "draw" and call_kind("glClearColor") == call_kind("glClearStencil") == "state"
     assert 0.0 < wrapper_overhead_s(2000) < 1e-4
 
 

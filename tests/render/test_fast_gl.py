@@ -47,8 +47,8 @@ def test_the_call_profile_times_the_fast_calls_by_name(gl):
         buffer.release()
 
 
-def test_multi_draw_takes_lists_of_ints_as_numpy_arrays(gl):
-    """The same stencil counts through lists and through int32 arrays: one picture."""
+def test_multi_draw_takes_c_int_arrays_as_numpy_arrays(gl):
+    """The same stencil counts through C int arrays and through int32 arrays: one picture."""
     from OpenGL import GL
 
     from s25d.render.gl import fast
@@ -77,7 +77,8 @@ def test_multi_draw_takes_lists_of_ints_as_numpy_arrays(gl):
         GL.glStencilFunc(GL.GL_ALWAYS, 0, 0xFF)
         GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_INCR)
         pictures = []
-        for first, count in (([0, 4], [4, 4]), (np.array([0, 4], np.int32), np.array([4, 4], np.int32))):
+        for first, count in ((fast.int_array([0, 4]), fast.int_array([4, 4])),
+                             (np.array([0, 4], np.int32), np.array([4, 4], np.int32))):
             GL.glClearStencil(0)
             GL.glClear(GL.GL_STENCIL_BUFFER_BIT)
             fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, first, count, 2)
@@ -86,7 +87,7 @@ def test_multi_draw_takes_lists_of_ints_as_numpy_arrays(gl):
         assert pictures[0].sum() > 0, "the fans marked the stencil"
         np.testing.assert_array_equal(pictures[0], pictures[1])
         with pytest.raises(ValueError, match="drawcount"):
-            fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, [0], [4], 2)
+            fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, fast.int_array([0]), fast.int_array([4]), 2)
     finally:
         GL.glDisable(GL.GL_STENCIL_TEST)
         GL.glBindVertexArray(0)

@@ -31,14 +31,16 @@ UPLOAD_CALLS = frozenset({
     "glTexBuffer", "glTexBufferRange", "glTexImage1D", "glTexImage2D", "glTexImage3D",
     "glTexSubImage1D", "glTexSubImage2D", "glTexSubImage3D", "glTexStorage2D",
 })
-DRAW_PREFIXES = ("glDraw", "glMultiDraw", "glClear", "glBlitFramebuffer", "glGenerateMipmap", "glFinish", "glFlush")
+DRAW_PREFIXES = ("glDraw", "glMultiDraw", "glClearBuffer", "glClearTex", "glBlitFramebuffer", "glGenerateMipmap",
+                 "glFinish", "glFlush")
+DRAW_CALLS = frozenset({"glClear"})  # glClearColor, glClearStencil, glClearDepth only set state
 
 
 def call_kind(name: str) -> str:
     """'upload', 'draw' (driver work: geometry stages, clears, blits) or 'state'."""
     if name in UPLOAD_CALLS:
         return "upload"
-    if name.startswith(DRAW_PREFIXES):
+    if name in DRAW_CALLS or name.startswith(DRAW_PREFIXES):
         return "draw"
     return "state"
 

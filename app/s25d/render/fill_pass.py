@@ -147,7 +147,7 @@ class FillPass:
             for size in counts:
                 firsts.append(at)
                 at += size
-            fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, firsts, counts, len(counts))
+            fast.glMultiDrawArrays(GL.GL_TRIANGLE_FAN, fast.int_array(firsts), fast.int_array(counts), len(counts))
 
     def stencil_union(self, triangles: tuple[int, int]) -> None:
         """Mark every sample under the triangles (a stroke's overlapping pieces) as inside."""
@@ -183,7 +183,7 @@ class FillPass:
         if len(firsts) == 1:
             GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, firsts[0], 4)
         else:
-            fast.glMultiDrawArrays(GL.GL_TRIANGLE_STRIP, firsts, [4] * len(firsts), len(firsts))
+            fast.glMultiDrawArrays(GL.GL_TRIANGLE_STRIP, fast.int_array(firsts), fast.int_array([4] * len(firsts)), len(firsts))
 
     def release(self) -> None:
         for item in (self.fan_vao, self.cover_vao, self.fringe_vao, self.fan_buffer, self.cover_buffer, self.fringe_buffer):

@@ -42,16 +42,21 @@ def glBufferSubData(target: int, offset: int, size: int, data: np.ndarray) -> No
     _entry("glBufferSubData", _BUFFER_SUB_DATA)(target, offset, size, data.ctypes.data)  # type: ignore[operator]
 
 
-def glMultiDrawArrays(mode: int, first: np.ndarray | Sequence[int], count: np.ndarray | Sequence[int], drawcount: int) -> None:
+def int_array(values: Sequence[int]) -> ctypes.Array:
+    """``values`` as a C int array, for ``glMultiDrawArrays`` (made by the caller, outside the
+    GL call, so that the benchmark's call profile times only the driver inside it)."""
+    return (ctypes.c_int * len(values))(*values)
+
+
+def glMultiDrawArrays(mode: int, first: np.ndarray | ctypes.Array, count: np.ndarray | ctypes.Array, drawcount: int) -> None:
     """``glMultiDrawArrays`` of ``first`` and ``count`` (``drawcount`` of each): int32 arrays, or
-    lists of ints (a frame's few ranges: copied into C arrays, no numpy call)."""
+    C int arrays from ``int_array`` (a frame's few ranges: no numpy call)."""
     if len(first) < drawcount or len(count) < drawcount:
         raise ValueError("glMultiDrawArrays: fewer firsts or counts than drawcount")
     function = _entry("glMultiDrawArrays", _MULTI_DRAW_ARRAYS)
-    if isinstance(first, np.ndarray) or isinstance(count, np.ndarray):
-        first = np.ascontiguousarray(first, dtype=np.int32)
-        count = np.ascontiguousarray(count, dtype=np.int32)
-        function(mode, first.ctypes.data, count.ctypes.data, drawcount)  # type: ignore[operator]
+    if isinstance(first, ctypes.Array) and isinstance(count, ctypes.Array):
+        function(mode, first, count, drawcount)  # type: ignore[operator]
         return
-    ints = ctypes.c_int * drawcount
-    function(mode, ints(*first[:drawcount]), ints(*count[:drawcount]), drawcount)  # type: ignore[operator]
+    first = np.ascontiguousarray(first, dtype=np.int32)
+    count = np.ascontiguousarray(count, dtype=np.int32)
+    function(mode, first.ctypes.data, count.ctypes.data, drawcount)  # type: ignore[operator]
