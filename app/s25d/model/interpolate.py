@@ -55,7 +55,7 @@ class Interpolator:
         self._model: PreparedModel | None = None
         self._weights: ViewWeights | None = None
         self._parts: PartCache = {}
-        self._by_part: tuple[PreparedModel, list[list[int]], np.ndarray] | None = None  # see _tracks_by_part
+        self._per_model: tuple[PreparedModel, list[list[int]], np.ndarray, tuple[np.ndarray, ...]] | None = None  # see _tracks_by_part
 
     @property
     def doc(self) -> Document:
@@ -118,14 +118,19 @@ class Interpolator:
         track_total = track_weights.sum(axis=1)
         track_weights = track_weights / np.where(track_total > 0, track_total, 1.0)[:, None]
         points = self._blend(model, track_weights, weights, yaw)  # complex x + iy
-        rotation = view_rotation(pitch, yaw)
-        placed = model.anchors @ rotation.T
-        points += (placed[:, 0] + 1j * placed[:, 1])[model.point_part]
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = view_rotation(pitch, yaw).tolist()
+        by_part, track_parts, (ax, ay, az) = self._tracks_by_part(model)
+        # The rotated anchors, column by column in plain float coefficients: a (P, 3) @ (3, 3)
+        # product goes through BLAS, whose code is cold at the start of every frame.
+        points += (ax * complex(r00, r10) + ay * complex(r01, r11) + az * complex(r02, r12))[model.point_part]
         points = points[model.drawn_order].view(np.float64).reshape(-1, 2)
-        depth = placed[:, 2] if model.spans_depth else model.anchors @ self._blended_rotation(model, weights, yaw)[2]
+        if model.spans_depth:
+            depth = ax * r20 + ay * r21 + az * r22
+        else:
+            b20, b21, b22 = self._blended_rotation(model, weights, yaw)[2].tolist()
+            depth = ax * b20 + ay * b21 + az * b22
         key = np.round(depth / (DEPTH_TOLERANCE * model.scale))
         order = np.lexsort((model.part_index, key))
-        by_part, track_parts = self._tracks_by_part(model)
         normalised = part_weights / np.where(part_total > 0, part_total, 1.0)[:, None]
         fills = (normalised[:, :, None] * model.fills).sum(axis=1).tolist()  # all parts at once
         strongest = np.argmax(normalised, axis=1).tolist()
@@ -178,15 +183,17 @@ class Interpolator:
             blended += weights[v] * view_rotation(pitch, yaw if model.poles[v] else drawn_yaw)
         return blended
 
-    def _tracks_by_part(self, model: PreparedModel) -> tuple[list[list[int]], np.ndarray]:
-        """Each part's tracks, and each track's part: once per prepared model, not per frame."""
-        kept = self._by_part
+    def _tracks_by_part(self, model: PreparedModel) -> tuple[list[list[int]], np.ndarray, tuple[np.ndarray, ...]]:
+        """Each part's tracks, each track's part and the anchors' x, y and z columns (contiguous):
+        once per prepared model, not per frame."""
+        kept = self._per_model
         if kept is None or kept[0] is not model:
             by_part: list[list[int]] = [[] for _ in model.parts]
             for t, track in enumerate(model.tracks):
                 by_part[track.part].append(t)
-            kept = self._by_part = (model, by_part, np.array([t.part for t in model.tracks], dtype=np.int64))
-        return kept[1], kept[2]
+            columns = tuple(np.ascontiguousarray(model.anchors[:, axis], dtype=np.float64) for axis in range(3))
+            kept = self._per_model = (model, by_part, np.array([t.part for t in model.tracks], dtype=np.int64), columns)
+        return kept[1], kept[2], kept[3]
 
     @staticmethod
     def _shape(model: PreparedModel, p: int, tracks: list[int], points: np.ndarray, fill: list[float],
