@@ -250,6 +250,9 @@ class Renderer:
         timing.cpu_ms = (_time.perf_counter() - start) * 1e3
 
         saved = SavedState.capture()  # given back in full, even if a pass raises
+        # Asked now, with the queries above, while Mesa's driver thread has nothing queued: a
+        # query later would wait for the uploads and sphere passes queued before it.
+        stencil = stencil_bits(framebuffer)
         try:
             self._begin_state()  # whatever the caller left on (scissor, depth test) is off for every pass
             start = _time.perf_counter()
@@ -260,14 +263,15 @@ class Renderer:
 
             start = _time.perf_counter()
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
-            spheres = {} if mode == "normals" else self._proxy_spheres(doc, frame, shadings, lights, rotation, time, timing)
+            spheres = {} if mode == "normals" else self._proxy_spheres(doc, frame, shadings, lights, rotation, time, timing,
+                                                                         framebuffer)
             timing.proxy_ms = (_time.perf_counter() - start) * 1e3
 
             start = _time.perf_counter()
             # Straight into the caller's framebuffer when it has a stencil buffer and nothing is
             # supersampled: the whole image is drawn anyway (cleared to the background first),
             # and the scene target's memory and the copy out of it are saved.
-            direct = k == 1 and not (self.antialias == "msaa" and self.samples > 1) and stencil_bits(framebuffer) >= 8
+            direct = k == 1 and not (self.antialias == "msaa" and self.samples > 1) and stencil >= 8
             target = None if direct else self.scene_target(scene.width, scene.height)
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer if target is None else target.id)
             GL.glViewport(0, 0, scene.width, scene.height)
@@ -296,8 +300,10 @@ class Renderer:
         rotation: np.ndarray,
         time: float,
         timing: FrameTiming,
+        framebuffer: int | None = None,
     ) -> Spheres:
-        """Each shaded material's sphere texture, re-rendered only where its state changed."""
+        """Each shaded material's sphere texture, re-rendered only where its state changed
+        (``framebuffer``: bound again after a sphere is rendered)."""
         spheres = {}
         rotation_key = tuple(round(v, 6) for v in rotation.ravel().tolist())
         for part in frame.parts:
@@ -314,7 +320,7 @@ class Renderer:
                 set_values(program, spec, values)
                 self.images.bind(spec, values, doc.assets)
 
-            texture, rendered = self.spheres.texture(material.id, state, program, prepare)
+            texture, rendered = self.spheres.texture(material.id, state, program, prepare, framebuffer)
             timing.proxy_renders += int(rendered)
             spheres[material.id] = (texture, values)
         self._check("proxy spheres")

@@ -66,13 +66,15 @@ class ProxySpheres:
         self._vao = VertexArray()
         self.renders = 0
 
-    def texture(self, material_id: str, state: tuple, program: Program, prepare: Callable[[], None]) -> tuple[Texture, bool]:
+    def texture(self, material_id: str, state: tuple, program: Program, prepare: Callable[[], None],
+                framebuffer: int | None = None) -> tuple[Texture, bool]:
         """The sphere texture of a material, re-rendered with ``program`` if ``state`` changed.
 
         ``prepare()`` sets the program's parameter uniforms and textures before drawing.
+        ``framebuffer`` is bound again after a render (None: the one bound before, asked only
+        then: with Mesa's driver thread a query waits for everything queued before it).
         Returns the texture and whether it was rendered now.
         """
-        previous = get_integer(GL.GL_DRAW_FRAMEBUFFER_BINDING)
         sphere = self._spheres.get(material_id)
         if sphere is None:
             sphere = self._create()
@@ -83,6 +85,7 @@ class ProxySpheres:
         self._spheres.move_to_end(material_id)
         if sphere.state == state:  # (a new sphere has no state: nothing was bound here)
             return sphere.texture, False
+        previous = get_integer(GL.GL_DRAW_FRAMEBUFFER_BINDING) if framebuffer is None else framebuffer
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, sphere.framebuffer.id)
         GL.glViewport(0, 0, SPHERE_SIZE, SPHERE_SIZE)
         GL.glDisable(GL.GL_BLEND)
