@@ -27,7 +27,8 @@ def _good(rows: list[dict]) -> list[dict]:
 
 def _caption(report: dict) -> str:
     machine = report["machine"]
-    return (f"{machine['renderer']}, LP_NUM_THREADS={machine['lp_num_threads']}, "
+    thread = "driver thread on" if machine.get("gl_thread") else "driver thread off"
+    return (f"{machine['renderer']}, LP_NUM_THREADS={machine['lp_num_threads']}, {thread}, "
             f"{report['size'][0]}x{report['size'][1]}, {report['antialias']}, "
             f"load {report['load_average']['start'][0]:.1f}")
 
@@ -41,7 +42,7 @@ def _frame_and_cpu(axis: plt.Axes, xs: list[float], rows: list[dict], xlabel: st
     axis.plot(xs, [row["main_thread_cpu_ms"] for row in rows], "v-", label="CPU time, calling thread")
     axis.plot(xs, [row["cpu"]["cpu_part_thread_ms"] for row in rows], "s--", label="CPU part (CPU time)")
     axis.plot(xs, [row["cpu"]["in_draw_calls_thread_ms"] for row in rows], "^:",
-              label="geometry stages (CPU time in draw calls)")
+              label="driver work inside draw calls (CPU time)")
     axis.axhline(1000.0 / 30.0, color="grey", linewidth=0.8, linestyle="--")
     axis.text(xs[0], 1000.0 / 30.0, " 30 fps", va="bottom", fontsize=8, color="grey")
     axis.set_xlabel(xlabel)
