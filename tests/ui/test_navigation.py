@@ -85,6 +85,22 @@ def test_the_viewport_redraws_only_on_change(qtbot, window):
     qtbot.waitUntil(lambda: viewport.frames_drawn > frames, timeout=3000)
 
 
+def test_the_viewport_hands_the_frame_to_the_driver_before_painting_the_overlays(qtbot, window, monkeypatch):
+    """A glFlush between the renderer's passes and the overlays: llvmpipe rasterises the frame
+    while the overlays are painted on the CPU (the swap alone would start it after them)."""
+    import s25d.ui.viewport as viewport_module
+
+    viewport = window.viewport
+    events = []
+    real_flush, real_overlays = viewport_module.GL.glFlush, viewport._paint_overlays_antialiased
+    monkeypatch.setattr(viewport_module.GL, "glFlush", lambda: (events.append("flush"), real_flush())[1])
+    monkeypatch.setattr(viewport, "_paint_overlays_antialiased", lambda: (events.append("overlays"), real_overlays())[1])
+    frames = viewport.frames_drawn
+    window.editor.set_orientation(12.0, 20.0)
+    qtbot.waitUntil(lambda: viewport.frames_drawn > frames, timeout=3000)
+    assert events[:2] == ["flush", "overlays"]
+
+
 def test_the_viewport_is_multisampled_on_a_gpu_only(qtbot, window):
     from OpenGL import GL
     from PyQt6.QtOpenGL import QOpenGLWindow

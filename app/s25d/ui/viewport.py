@@ -277,6 +277,9 @@ class Viewport(QOpenGLWindow):
             camera = type(camera)(camera.center, camera.scale * ratio, round(camera.width * ratio), round(camera.height * ratio))
         errors_before = len(self.renderer.effect_errors)
         self.renderer.render(shown, view, camera, framebuffer=self.defaultFramebufferObject(), time=self.clock())
+        # Hand the frame to the driver now: on llvmpipe its threads rasterise it while the
+        # overlays are painted (the swap would start them only after): 46-50 -> 56-59 fps.
+        GL.glFlush()
         if len(self.renderer.effect_errors) != errors_before:
             QTimer.singleShot(0, self.effectErrorsChanged.emit)
         self._update_animation(view)
