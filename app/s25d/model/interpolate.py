@@ -55,7 +55,7 @@ class Interpolator:
         self._model: PreparedModel | None = None
         self._weights: ViewWeights | None = None
         self._parts: PartCache = {}
-        self._per_model: tuple[PreparedModel, list[list[int]], np.ndarray, tuple[np.ndarray, ...]] | None = None  # see _tracks_by_part
+        self._per_model: tuple[PreparedModel, list[list[int]], np.ndarray, tuple[np.ndarray, ...]] | None = None  # see _model_tables
 
     @property
     def doc(self) -> Document:
@@ -119,7 +119,7 @@ class Interpolator:
         track_weights = track_weights / np.where(track_total > 0, track_total, 1.0)[:, None]
         points = self._blend(model, track_weights, weights, yaw)  # complex x + iy
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = view_rotation(pitch, yaw).tolist()
-        by_part, track_parts, (ax, ay, az) = self._tracks_by_part(model)
+        by_part, track_parts, (ax, ay, az) = self._model_tables(model)
         # The rotated anchors, column by column in plain float coefficients: a (P, 3) @ (3, 3)
         # product goes through BLAS, whose code is cold at the start of every frame.
         points += (ax * complex(r00, r10) + ay * complex(r01, r11) + az * complex(r02, r12))[model.point_part]
@@ -183,9 +183,9 @@ class Interpolator:
             blended += weights[v] * view_rotation(pitch, yaw if model.poles[v] else drawn_yaw)
         return blended
 
-    def _tracks_by_part(self, model: PreparedModel) -> tuple[list[list[int]], np.ndarray, tuple[np.ndarray, ...]]:
-        """Each part's tracks, each track's part and the anchors' x, y and z columns (contiguous):
-        once per prepared model, not per frame."""
+    def _model_tables(self, model: PreparedModel) -> tuple[list[list[int]], np.ndarray, tuple[np.ndarray, ...]]:
+        """What a frame reads of the prepared model in another arrangement, made once per model:
+        each part's tracks, each track's part and the anchors' x, y and z columns (contiguous)."""
         kept = self._per_model
         if kept is None or kept[0] is not model:
             by_part: list[list[int]] = [[] for _ in model.parts]

@@ -250,10 +250,10 @@ class Renderer:
         timing.cpu_ms = (_time.perf_counter() - start) * 1e3
 
         saved = SavedState.capture()  # given back in full, even if a pass raises
-        # Asked now, with the queries above, while Mesa's driver thread has nothing queued: a
-        # query later would wait for the uploads and sphere passes queued before it.
-        stencil = stencil_bits(framebuffer)
         try:
+            # Asked now, with the saved state, while Mesa's driver thread has nothing queued: a
+            # query later would wait for the uploads and sphere passes queued before it.
+            stencil = stencil_bits(framebuffer)
             self._begin_state()  # whatever the caller left on (scissor, depth test) is off for every pass
             start = _time.perf_counter()
             self.host.upload(block)

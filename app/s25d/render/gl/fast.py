@@ -3,7 +3,8 @@
 PyOpenGL's ``glBufferSubData`` and ``glMultiDrawArrays`` run about 80 lines of Python each
 (handler lookups, contiguity checks, converters) before the driver sees the call: a tenth
 of all the Python a frame runs. Here they are typed ctypes prototypes of the driver's own
-entry points, given numpy arrays' addresses. Call them through this module's attributes
+entry points, given numpy arrays' addresses (or, for the few ranges of a multi-draw, C int
+arrays from ``int_array``). Call them through this module's attributes
 (``fast.glBufferSubData(...)``): the benchmark's call profile times them there, as it
 times ``OpenGL.GL``'s, by the same names.
 
