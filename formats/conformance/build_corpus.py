@@ -117,19 +117,22 @@ def full_document() -> dict[str, Any]:
     circle = MINIMAL["parts"][0]["views"][0]["paths"][0]["points"]
     unknown = {"extensions": {"acme.tags": {"tags": ["demo"]}}, "extras": {"note": "kept"}, "x_future": [1, 2.5, None]}
     return {
-        "format_version": "1.0", "generator": "conformance corpus", "name": "Every field",
+        "format_version": "1.1", "generator": "conformance corpus", "name": "Every field",
         "background": [1, 1, 1, 0], "light_space": "model",
         "key_views": [{"id": "front", "name": "Front", "pitch": 0, "yaw": 0, **unknown},
                       {"id": "side", "name": "Side", "pitch": 0, "yaw": 90},
                       {"id": "top", "name": "Top", "pitch": 90, "yaw": 0}],
-        "lights": [{"id": "key", "direction": [0.4, 0.5, 0.77], "color": [1, 0.95, 0.9], "intensity": 1.2, **unknown}],
+        "lights": [{"id": "key", "direction": [0.4, 0.5, 0.77], "color": [1, 0.95, 0.9], "intensity": 1.2,
+                    "cast_shadows": True, "shadow_softness": 0.4, "shadow_strength": 0.8, **unknown},
+                   {"id": "fill", "direction": [-0.6, 0.1, 0.8], "cast_shadows": False}],
         "materials": [
             {"id": "chrome", "name": "Chrome", "effect": "s25d.envmap", "effect_version": "1.0.0",
              "params": {"image": "assets/env.png", "reflectivity": 0.8}, "fallback": [0.6, 0.6, 0.65, 1], **unknown},
             {"id": "mystery", "effect": "acme.not_installed", "params": {"anything": {"nested": [1, 2, 3]}}},
         ],
         "parts": [
-            {"id": "body", "name": "Body", "kind": "fill", "fill_rule": "evenodd", "stroke": None, "material": "chrome",
+            {"id": "body", "name": "Body", "kind": "fill", "fill_rule": "evenodd", "normal_field": "shape-aware",
+             "stroke": None, "material": "chrome",
              "locked": True, "hidden": False, **unknown,
              "views": [
                  {"view": "front", "visible": True, "fill": [0.9, 0.5, 0.2, 1], "material": "mystery", "depth": 0.0,
@@ -142,6 +145,7 @@ def full_document() -> dict[str, Any]:
                  {"view": "top", "visible": False, "paths": [{"points": circle}]},
              ]},
             {"id": "outline", "kind": "stroke", "stroke": {"width": 1.5, "color": [0, 0, 0, 1], "cap": "butt", "join": "miter", **unknown},
+             "clip": {"part": "body", "mode": "inside", **unknown},
              "views": [{"view": "front", "paths": [{"closed": False, "points": [[-12, -12], [-4, -14], [4, -14], [12, -12]]}]}]},
         ],
         **unknown,
@@ -167,6 +171,23 @@ def changed(path: tuple[Any, ...], value: Any) -> dict[str, Any]:
     return data
 
 
+def clip_document(clips: dict[str, Any]) -> dict[str, Any]:
+    """Four discs (head, eye, pupil, hole) of MINIMAL's circle at different sizes, with the
+    ``clip`` of each part named in ``clips``."""
+    circle = MINIMAL["parts"][0]["views"][0]["paths"][0]["points"]
+    parts = []
+    for name, scale, dx in (("head", 1.0, 0.0), ("eye", 0.4, 6.0), ("pupil", 0.2, 8.0), ("hole", 0.3, -5.0)):
+        points = [[x * scale + dx, y * scale] for x, y in circle]
+        part: dict[str, Any] = {"id": name, "views": [{"view": "front", "paths": [{"points": points}]}]}
+        if name in clips:
+            part["clip"] = clips[name]
+        parts.append(part)
+    return {"format_version": "1.1", "key_views": MINIMAL["key_views"], "parts": parts}
+
+
+NESTED_CLIPS = {"eye": {"part": "head"}, "pupil": {"part": "eye", "mode": "inside"}, "head": {"part": "hole", "mode": "outside"}}
+
+
 def valid_files() -> dict[str, bytes]:
     newer = full_document()
     newer["format_version"] = "1.7"
@@ -177,6 +198,7 @@ def valid_files() -> dict[str, bytes]:
                              Member("extensions/acme/notes.txt", b"kept as it is"),
                              Member("thumbnail.png", png(32, 32), STORED)),
         "newer_minor.s25d": archive(newer, Member("assets/env.png", png(16, 8), STORED)),
+        "clips.s25d": archive(clip_document(NESTED_CLIPS)),
     }
 
 
@@ -218,6 +240,12 @@ def invalid_files() -> dict[str, tuple[bytes, str]]:
         "pitch_out_of_range.s25d": (archive(changed(("key_views", 0, "pitch"), 120)), "key_views[0].pitch: 120 is out of range [-90, 90]"),
         "colour_out_of_range.s25d": (archive(changed(("parts", 0, "views", 0, "fill"), [1.5, 0, 0, 1])), "parts[0].views[0].fill[0]"),
         "too_few_points.s25d": (archive(two_points), "parts[0].views[0].paths[0].points: a closed path needs"),
+        "shadow_softness_out_of_range.s25d": (archive(changed(("lights",), [{"id": "key", "cast_shadows": True, "shadow_softness": 2}])),
+                                              "lights[0].shadow_softness: 2 is out of range [0, 1]"),
+        "cast_shadows_not_bool.s25d": (archive(changed(("lights",), [{"id": "key", "cast_shadows": "yes"}])),
+                                       "lights[0].cast_shadows: must be true or false"),
+        "unknown_normal_field.s25d": (archive(changed(("parts", 0, "normal_field"), "teddy")),
+                                      "parts[0].normal_field: must be one of paper, shape-aware"),
         "dangling_material.s25d": (archive(changed(("parts", 0, "material"), "gold")), "parts[0].material: names material 'gold'"),
         "dangling_view.s25d": (archive(changed(("parts", 0, "views", 0, "view"), "side")), "parts[0].views[0].view: names key view 'side'"),
         "duplicate_part_id.s25d": (archive(changed(("parts",), MINIMAL["parts"] * 2)), "parts[1].id: duplicate id 'disc'"),
@@ -226,6 +254,12 @@ def invalid_files() -> dict[str, tuple[bytes, str]]:
         "image_over_pixel_cap.s25d": (archive(MINIMAL, Member("assets/huge.png", png_header_only(100_000, 100_000), STORED)),
                                       "100000x100000 pixels is over the limit"),
         "asset_not_png.s25d": (archive(MINIMAL, Member("assets/fake.png", b"GIF89a....")), "not a PNG image"),
+        "dangling_clip.s25d": (archive(clip_document({"eye": {"part": "nose"}})), "parts[1].clip.part: names part 'nose'"),
+        "clip_cycle.s25d": (archive(clip_document({**NESTED_CLIPS, "hole": {"part": "pupil"}})),
+                            "parts[0].clip.part: clips form a cycle: head -> hole -> pupil -> eye -> head"),
+        "clip_itself.s25d": (archive(clip_document({"eye": {"part": "eye"}})), "parts[1].clip.part: clips form a cycle: eye -> eye"),
+        "clip_mode.s25d": (archive(clip_document({"eye": {"part": "head", "mode": "around"}})),
+                           "parts[1].clip.mode: must be one of inside, outside"),
         "wrong_type.s25d": (archive(changed(("parts", 0, "views"), {"front": {}})), "parts[0].views: must be an array"),
     }
 

@@ -68,3 +68,15 @@ def test_net_zero_drag_is_noop():
     command = SetValue(("parts", "head", "name"), "")
     command.apply(doc)
     assert command.is_noop()
+
+
+def test_put_entry_undo_puts_a_removed_entry_back_in_its_place():
+    from s25d.model.document import Part, PartView
+
+    doc = Document(key_views=[KeyView("front"), KeyView("side", yaw=90.0), KeyView("top", pitch=90.0)])
+    doc.parts.append(Part("p", views={v: PartView([]) for v in ("front", "side", "top")}))
+    command = PutEntry(("parts", "p", "views"), "side", None)
+    command.apply(doc)
+    assert list(doc.parts[0].views) == ["front", "top"]
+    command.revert(doc)
+    assert list(doc.parts[0].views) == ["front", "side", "top"]

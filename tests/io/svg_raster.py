@@ -9,8 +9,8 @@ from PIL import Image
 
 
 def coverage(svg_text: str | None = None, svg_path: str | None = None, size: int = 512) -> np.ndarray:
-    """Alpha in [0, 1] of an SVG rendered at size x size pixels."""
-    png = resvg_py.svg_to_bytes(svg_string=svg_text, svg_path=svg_path, width=size, height=size)
+    """Alpha in [0, 1] of an SVG rendered at size x size pixels (96 dpi, so that pages in mm have a size)."""
+    png = resvg_py.svg_to_bytes(svg_string=svg_text, svg_path=svg_path, width=size, height=size, dpi=96)
     return np.asarray(Image.open(io.BytesIO(bytes(png))).convert("RGBA"))[..., 3] / 255.0
 
 

@@ -207,7 +207,7 @@ def test_invalid_utf8_and_syntax():
 
 
 def test_newer_major_version_says_so():
-    message = rejected(archive(changed(("format_version",), "3.1")), "3.1 is a newer major version than this s25d reads (1.0)")
+    message = rejected(archive(changed(("format_version",), "3.1")), "3.1 is a newer major version than this s25d reads (1.1)")
     assert "update s25d" in message
 
 

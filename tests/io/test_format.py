@@ -3,6 +3,7 @@ alone reads the samples as s25d does, and the projection convention holds in the
 Also strict JSON, the Document <-> JSON mapping and migrations."""
 from __future__ import annotations
 
+import copy
 import json
 import re
 import zipfile
@@ -35,6 +36,20 @@ def test_the_example_in_format_md_loads_with_its_documented_defaults():
     assert doc.light_space == "view" and doc.background == (1.0, 1.0, 1.0, 0.0)
     assert [light.id for light in doc.lights] == ["key"] and doc.lights[0].direction == (0.4, 0.5, 0.77)
     assert doc.parts[0].views["front"].visible and doc.parts[0].views["front"].anchor is None
+    assert doc.parts[0].normal_field == "paper"
+
+
+def test_a_parts_normal_field_is_saved_and_read_back():
+    data = minimal_example()
+    data["parts"][0]["normal_field"] = "shape-aware"
+    doc = document_from_json(data, "FORMAT.md")
+    assert doc.parts[0].normal_field == "shape-aware"
+    again = read_archive(write_archive(doc))
+    assert again.parts[0].normal_field == "shape-aware" and "normal_field" not in again.parts[0].extras
+    assert document_to_json(again)["parts"][0]["normal_field"] == "shape-aware"
+    data["parts"][0]["normal_field"] = "inflated"
+    with pytest.raises(S25DFormatError, match=r"^FORMAT\.md: document\.json: parts\[0\]\.normal_field: must be one of paper, shape-aware, got 'inflated'$"):
+        document_from_json(data, "FORMAT.md")
 
 
 def test_the_zip_recipe_in_format_md_makes_a_valid_file(tmp_path):
@@ -188,8 +203,9 @@ def test_lights_empty_list_means_no_lights():
 def test_written_json_names_every_field_and_its_version():
     doc = load_document(ROOT / "samples" / "bunny.s25d")
     data = document_to_json(doc)
-    assert data["format_version"] == "1.0" and data["generator"].startswith("s25d ")
-    assert set(data["parts"][0]) >= {"id", "name", "kind", "fill_rule", "stroke", "material", "locked", "hidden", "views"}
+    assert data["format_version"] == "1.1" and data["generator"].startswith("s25d ")
+    assert set(data["parts"][0]) >= {"id", "name", "kind", "fill_rule", "normal_field", "stroke", "material", "locked", "hidden", "clip",
+                                     "views"}
     assert set(data["parts"][0]["views"][0]) >= {"view", "visible", "fill", "material", "depth", "anchor", "paths", "constraints"}
 
 
@@ -201,8 +217,14 @@ def test_source_names_the_file():
 # Migrations
 
 def test_current_version_needs_no_migration():
-    data = {"format_version": "1.0", "name": "x"}
+    data = {"format_version": "1.1", "name": "x"}
     assert migrations.migrate(dict(data), "f") == data
+
+
+def test_1_0_reads_as_1_1_unchanged():
+    data = {"format_version": "1.0", "name": "x", "parts": [{"id": "a"}]}
+    assert migrations.migrate(copy.deepcopy(data), "f") == {**data, "format_version": "1.1"}
+    assert document_from_json(data).parts[0].clip is None
 
 
 def test_newer_minor_is_read_as_it_is():
@@ -243,7 +265,7 @@ def test_the_migration_table_is_consistent():
 
 
 def test_other_majors_are_refused():
-    with pytest.raises(S25DFormatError, match=r"2\.0 is a newer major version than this s25d reads \(1\.0\)"):
+    with pytest.raises(S25DFormatError, match=r"2\.0 is a newer major version than this s25d reads \(1\.1\)"):
         migrations.migrate({"format_version": "2.0"}, "f")
     with pytest.raises(S25DFormatError, match=r"0\.3 is older than this s25d can migrate"):
         migrations.migrate({"format_version": "0.3"}, "f")
@@ -270,7 +292,34 @@ def test_every_field_the_reader_knows_is_documented():
     from s25d.io import document_json
 
     sets = [value for name, value in vars(document_json).items() if name.endswith("_KEYS")]
-    assert len(sets) == 9
+    assert len(sets) == 10
     for keys in sets:
         for key in keys:
             assert f"| `{key}` |" in FORMAT_MD, f"field {key!r} has no row in docs/FORMAT.md"
+
+
+# Clips between parts
+
+def _clipped(clips: dict[str, dict]) -> dict:
+    parts = [{"id": name, **({"clip": clips[name]} if name in clips else {})} for name in ("head", "eye", "pupil")]
+    return {"format_version": "1.1", "parts": parts}
+
+
+def test_clips_read_with_their_default_mode_and_extras():
+    doc = document_from_json(_clipped({"eye": {"part": "head", "x_kept": 1}, "pupil": {"part": "eye", "mode": "outside"}}))
+    assert (doc.part("eye").clip.part, doc.part("eye").clip.mode, doc.part("eye").clip.extras) == ("head", "inside", {"x_kept": 1})
+    assert doc.part("pupil").clip.mode == "outside" and doc.part("head").clip is None
+    assert document_to_json(doc)["parts"][1]["clip"] == {"part": "head", "mode": "inside", "x_kept": 1}
+
+
+@pytest.mark.parametrize("clips, message", [
+    ({"eye": {"part": "head"}, "head": {"part": "pupil"}, "pupil": {"part": "eye"}},
+     r"^f: document\.json: parts\[0\]\.clip\.part: clips form a cycle: head -> pupil -> eye -> head$"),
+    ({"pupil": {"part": "pupil"}}, r"parts\[2\]\.clip\.part: clips form a cycle: pupil -> pupil$"),
+    ({"eye": {"part": "nose"}}, r"parts\[1\]\.clip\.part: names part 'nose' that is not in the document$"),
+    ({"eye": {"mode": "inside"}}, r"parts\[1\]\.clip\.part: missing$"),
+    ({"eye": "head"}, r"parts\[1\]\.clip: must be an object, got a string$"),
+])
+def test_bad_clips_are_refused_naming_the_json_path(clips, message):
+    with pytest.raises(S25DFormatError, match=message):
+        document_from_json(_clipped(clips), "f")

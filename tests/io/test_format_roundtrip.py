@@ -14,6 +14,7 @@ from s25d.io.archive import load_document, read_archive, save_document, write_ar
 from s25d.io.document_json import document_from_json, document_to_json
 from s25d.model.document import (
     BezierPath,
+    Clip,
     Document,
     KeyView,
     Light,
@@ -73,11 +74,15 @@ def documents(draw) -> Document:
                 draw(st.none() | coordinate), draw(st.none() | st.tuples(coordinate, coordinate)), constraints, draw(extras))
         stroke = draw(st.none() | st.builds(Stroke, st.floats(0, 100), rgba, st.sampled_from(["butt", "round", "square"]),
                                             st.sampled_from(["miter", "round", "bevel"]), extras))
+        earlier = [part.id for part in parts]  # clips to earlier parts only: chains that end
+        clip = draw(st.none() | st.builds(Clip, st.sampled_from(earlier), st.sampled_from(["inside", "outside"]), extras)) \
+            if earlier else None
         parts.append(Part(part_id, draw(names), views, draw(st.sampled_from(["fill", "stroke"])),
                           draw(st.sampled_from(["nonzero", "evenodd"])), stroke, draw(material_ref), draw(st.booleans()),
-                          draw(st.booleans()), draw(extras)))
+                          draw(st.booleans()), draw(extras), clip, normal_field=draw(st.sampled_from(["paper", "shape-aware"]))))
     lights = [Light(light_id, draw(st.tuples(coordinate, coordinate, coordinate).filter(any)), draw(st.tuples(unit, unit, unit)),
-                    draw(st.floats(0, 10)), draw(extras))
+                    draw(st.floats(0, 10)), draw(extras), cast_shadows=draw(st.booleans()),
+                    shadow_softness=draw(unit), shadow_strength=draw(unit))
               for light_id in draw(st.lists(ids, max_size=3, unique=True))]
     assets = {f"assets/{i}.png": png for i, png in enumerate(draw(st.lists(st.sampled_from(PNGS), max_size=2)))}
     unknown = draw(st.dictionaries(st.sampled_from(["notes.txt", "extensions/acme/data.bin", "assets/raw.bin"]),

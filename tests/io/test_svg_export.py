@@ -7,13 +7,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 import svgelements as se
-from svg_raster import coverage, coverage_iou
 
 from s25d.cli.main import main
 from s25d.io.archive import load_document
 from s25d.io.svg_export import export_svg
 from s25d.io.svg_import import import_svg_views
 from s25d.model.geometry import flatten_path
+from svg_raster import coverage, coverage_iou
 
 DRAWING = """<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 80">
   <rect id="back" x="10" y="10" width="80" height="60" fill="#336699"/>
@@ -117,3 +117,62 @@ def test_cli_notes_what_it_did_not_import(tmp_path, capsys):
     svg.write_text(DRAWING.replace("</svg>", '<text x="1" y="1">label</text></svg>'), encoding="utf-8")
     assert main(["import-svg", str(tmp_path / "m.s25d"), "--view", f"0,0={svg}"]) == 0
     assert "note: labelled.svg: not imported: 1 text" in capsys.readouterr().out
+
+
+def _commands(d: str) -> set[str]:
+    return {c for c in d if c.isalpha()}
+
+
+def test_export_writes_cubic_beziers_as_drawn_at_a_key_view(drawing):
+    doc = import_svg_views({(0.0, 0.0): drawing})
+    svg = se.SVG.parse(io.StringIO(export_svg(doc, 0.0, 0.0)), reify=False)
+    paths = {e.id: e for e in svg.elements() if isinstance(e, se.Path)}
+    for part in doc.parts:
+        written = [seg for seg in paths[part.id] if isinstance(seg, se.CubicBezier)]
+        assert len(written) == sum(path.segment_count for path in part.views["front"].paths)
+        assert not any(isinstance(seg, se.Line) for seg in paths[part.id])
+
+
+def test_export_between_views_fits_few_curves_close_to_the_blend(drawing, tmp_path):
+    from s25d.model.interpolate import interpolate_view
+
+    side = tmp_path / "side.svg"
+    side.write_text(DRAWING.replace('cx="75"', 'cx="60"').replace('width="80"', 'width="50"'), encoding="utf-8")
+    doc = import_svg_views({(0.0, 0.0): drawing, (0.0, 90.0): side})
+    text = export_svg(doc, 10.0, 35.0)
+    svg = se.SVG.parse(io.StringIO(text), reify=False)
+    blended = {shape.part_id: shape for shape in interpolate_view(doc, 10.0, 35.0).shapes}
+    for element in (e for e in svg.elements() if isinstance(e, se.Path)):
+        assert _commands(element.d()) <= {"M", "C", "Z"}
+        shape = blended[element.id]
+        for sub, polyline, closed in zip(element.as_subpaths(), shape.paths, shape.closed):
+            curves = [seg for seg in sub if isinstance(seg, se.CubicBezier)]
+            assert 0 < len(curves) <= len(polyline) // 4  # far fewer curves than the blend's points
+            sampled = np.array([(p.x, -p.y) for seg in curves for p in (seg.point(t) for t in np.linspace(0, 1, 9))])
+            assert _distance_to_polyline(sampled, polyline, closed).max() < 0.1  # 5e-4 of the view, and then some
+
+
+def _distance_to_polyline(points: np.ndarray, polyline: np.ndarray, closed: bool) -> np.ndarray:
+    """Each point's distance to the nearest segment of a polyline."""
+    a = polyline
+    b = np.roll(polyline, -1, axis=0) if closed else polyline[1:]
+    a = a if closed else a[:-1]
+    ab = b - a
+    t = np.clip(np.einsum("psd,sd->ps", points[:, None, :] - a[None], ab) / np.maximum((ab**2).sum(1), 1e-12), 0, 1)
+    nearest = a[None] + t[..., None] * ab[None]
+    return np.hypot(*(points[:, None, :] - nearest).transpose(2, 0, 1)).min(axis=1)
+
+
+@pytest.mark.parametrize("page, expected", [
+    ('width="210mm" height="297mm" viewBox="0 0 210 297"', ('width="210mm"', 'height="297mm"')),
+    ('width="210mm" height="297mm" viewBox="0 0 793.7 1122.5"', ('width="210mm"', 'height="297mm"')),
+    ('width="4in" height="2in" viewBox="0 0 400 200"', ('width="4in"', 'height="2in"')),
+    ('viewBox="0 0 100 50"', ('width="100"', 'height="50"')),
+])
+def test_export_size_is_in_the_source_page_unit(tmp_path, page, expected):
+    path = tmp_path / "page.svg"
+    path.write_text(f'<svg xmlns="http://www.w3.org/2000/svg" {page}><circle id="c" cx="50" cy="25" r="10"/></svg>',
+                    encoding="utf-8")
+    text = export_svg(import_svg_views({(0.0, 0.0): path}), 0.0, 0.0)
+    header = text.splitlines()[1]
+    assert expected[0] in header and expected[1] in header

@@ -141,3 +141,75 @@ def test_text_and_images_are_counted_as_not_imported(tmp_path):
     doc = import_svg_views({(0.0, 0.0): _svg(tmp_path, "v.svg", body)})
     assert doc.key_views[0].extras["svg"]["skipped"] == {"text": 2, "image": 1}
     assert [p.id for p in doc.parts] == ["c"]
+
+
+def test_the_artists_name_wins_over_ids_and_generated_ids_never_match(tmp_path):
+    front = _svg(tmp_path, "front.svg",
+                 '<g inkscape:groupmode="layer" inkscape:label="Layer 1">'
+                 '<circle id="path12" inkscape:label="head" cx="50" cy="50" r="10" fill="#000"/>'
+                 '<circle id="ellipse3" data-name="nose" cx="50" cy="55" r="2" fill="#f00"/>'
+                 '<circle id="path14" cx="20" cy="20" r="2" fill="#00f"/></g>')
+    side = _svg(tmp_path, "side.svg",
+                '<circle id="head" cx="40" cy="50" r="10" fill="#000"/>'
+                '<circle id="path14" cx="70" cy="20" r="2" fill="#0f0"/>'
+                '<circle id="path12" cx="60" cy="55" r="2" fill="#f00" data-name="nose"/>')
+    doc = import_svg_views({(0.0, 0.0): front, (0.0, 90.0): side})
+    assert set(doc.part("head").views) == {"front", "side"}  # label in one, artist's id in the other
+    assert set(doc.part("nose").views) == {"front", "side"}  # data-name, as Illustrator writes it
+    unnamed = [part for part in doc.parts if part.id not in ("head", "nose")]
+    assert sorted((part.id, tuple(part.views)) for part in unnamed) == [("path14", ("front",)), ("path14-2", ("side",))]
+    assert "Layer 1" not in [part.name for part in doc.parts]  # a layer's label is not its shapes' name
+
+
+def test_a_named_group_of_unnamed_shapes_is_one_part(tmp_path):
+    body = ('<g inkscape:label="eye"><circle cx="30" cy="30" r="5" fill="#000"/><circle cx="40" cy="30" r="3" fill="#000"/>'
+            '<circle id="pupil" cx="30" cy="30" r="1" fill="#fff"/></g>'
+            '<g id="brows"><path d="M 20 20 L 30 18" stroke="#000" fill="none"/><path d="M 35 18 L 45 20" stroke="#000" fill="none"/></g>')
+    doc = import_svg_views({(0.0, 0.0): _svg(tmp_path, "v.svg", body)})
+    assert [part.id for part in doc.parts] == ["eye", "pupil", "brows"]
+    assert len(doc.part("eye").views["v"].paths) == 2 and doc.part("eye").views["v"].extras["svg"]["shapes"] == 2
+    assert doc.part("brows").kind == "stroke" and len(doc.part("brows").views["v"].paths) == 2
+
+
+def test_a_named_group_keeps_each_paint_and_the_stacking_order(tmp_path):
+    body = ('<g inkscape:label="eye"><circle cx="30" cy="30" r="5" fill="#fff"/><circle cx="30" cy="30" r="2" fill="#000"/>'
+            '<circle cx="31" cy="29" r="0.5" fill="#fff"/></g>')
+    doc = import_svg_views({(0.0, 0.0): _svg(tmp_path, "v.svg", body)})
+    assert [(part.id, part.views["v"].fill[0]) for part in doc.parts] == [("eye", 1.0), ("eye-2", 0.0), ("eye-3", 1.0)]
+
+
+@pytest.mark.parametrize("origin, centre", [
+    ("viewbox-centre", (100.0, 50.0)),
+    ("page-centre", (60.0, 40.0)),  # Inkscape's first page
+    ("drawing-centre", (25.0, 20.0)),
+])
+def test_the_origin_is_where_asked(tmp_path, origin, centre):
+    body = ('<inkscape:page x="0" y="0" width="120" height="80"/>'
+            '<rect id="r" x="10" y="10" width="30" height="20" fill="#000"/>')
+    svg = _svg(tmp_path, "v.svg", body, 'width="200" height="100" viewBox="0 0 200 100"')
+    points = import_svg_views({(0.0, 0.0): svg}, origin).part("r").views["v"].paths[0].points
+    assert points[:, 0].min() == pytest.approx(10 - centre[0]) and points[:, 1].max() == pytest.approx(centre[1] - 10)
+
+
+def test_an_unknown_origin_is_refused(tmp_path):
+    svg = _svg(tmp_path, "v.svg", '<circle id="c" cx="1" cy="1" r="1"/>')
+    with pytest.raises(S25DFormatError, match="origin 'middle' is not one of"):
+        import_svg_views({(0.0, 0.0): svg}, "middle")
+
+
+def test_text_counts_once_however_many_tspans(tmp_path):
+    body = ('<text x="5" y="5"><tspan>one</tspan><tspan>two</tspan></text><circle id="c" cx="50" cy="50" r="9"/>'
+            '<g clip-path="url(#k)"><circle id="d" cx="50" cy="50" r="2"/></g><clipPath id="k"><rect width="9" height="9"/></clipPath>')
+    assert import_svg_views({(0.0, 0.0): _svg(tmp_path, "v.svg", body)}).key_views[0].extras["svg"]["skipped"] == \
+        {"text": 1, "clip-path": 1}
+
+
+def test_layers_of_a_file_without_inkscape_layers_are_its_top_level_groups(tmp_path):
+    from s25d.io.svg_import import import_svg_layers
+
+    body = ('<g id="front" data-name="Front"><circle id="head" cx="50" cy="50" r="10"/></g>'
+            '<g id="Left_side"><circle id="head" cx="40" cy="50" r="10"/></g>'
+            '<g id="sketch" style="display:none"><circle cx="1" cy="1" r="1"/></g>')
+    doc = import_svg_layers(_svg(tmp_path, "views.svg", body))
+    assert [(kv.name, kv.yaw) for kv in doc.key_views] == [("Front", 0.0), ("Left_side", 90.0)]
+    assert set(doc.part("head").views) == {"Front", "Left_side"}

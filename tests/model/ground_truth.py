@@ -101,7 +101,13 @@ def read_exported(svg_file: Path) -> list[tuple[str, list[np.ndarray]]]:
             continue
         polylines = []
         for sub in element.as_subpaths():
-            points = [(seg.end.x, -seg.end.y) for seg in sub if isinstance(seg, (se.Move, se.Line)) and seg.end]
+            points = []
+            for seg in sub:  # curves (export writes cubic Béziers) sampled densely
+                if isinstance(seg, se.Move) or seg.start is None or seg.end is None:
+                    continue
+                for t in np.linspace(0.0, 1.0, 16, endpoint=False):
+                    point = seg.point(float(t))
+                    points.append((point.x, -point.y))
             if len(points) >= 3:
                 polylines.append(np.array(points))
         shapes.append((element.id, polylines))

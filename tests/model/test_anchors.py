@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from model_builders import ellipse_path
 from s25d.model.anchors import pole_roll, solve_anchor, spans_depth, view_anchor, view_rotation
 from s25d.model.document import PartView
-from model_builders import ellipse_path
 
 
 def test_view_rotation_is_rx_times_ry():

@@ -5,11 +5,10 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from model_builders import ellipse_path
 
+from model_builders import ellipse_path
 from s25d.model.document import BezierPath
-from s25d.model.geometry import (align_closed, align_open, angle_table, best_cyclic_shift, centroid, cumulative_length,
-                                 flatten_path, resample, signed_area)
+from s25d.model.geometry import align_closed, align_open, angle_table, best_cyclic_shift, centroid, cumulative_length, flatten_path, resample, signed_area
 
 
 def test_flattened_circle_lies_on_the_circle():

@@ -12,13 +12,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ground_truth import ELLIPSOIDS, SIX_VIEWS, SPHERES, Ellipsoid, grid, iou, polygon_mask, read_exported, sphere_orientations, write_key_views
 from s25d.cli.main import main
 from s25d.io.archive import load_document
 from s25d.io.svg_export import export_svg
 from s25d.io.svg_import import import_svg_views
 from s25d.model.interpolate import interpolate_view
-from ground_truth import ELLIPSOIDS, SIX_VIEWS, SPHERES, Ellipsoid, grid, iou, polygon_mask, read_exported, \
-    sphere_orientations, write_key_views
 
 ORIENTATIONS = sphere_orientations()
 CLI_EVERY = 6

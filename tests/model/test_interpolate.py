@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from model_builders import bunny_like, ellipse_path, ellipsoid_doc, ellipsoid_part, six_views, square_path, three_views
 
+from model_builders import bunny_like, ellipse_path, ellipsoid_doc, ellipsoid_part, six_views, square_path, three_views
 from s25d.commands.operations import History, SetValue
 from s25d.model.anchors import view_rotation
 from s25d.model.document import BezierPath, Document, KeyView, Part, PartView, ShadingConstraint
@@ -279,12 +279,17 @@ def test_an_edit_redoes_only_the_edited_part():
     doc = bunny_like(4)
     cache = {}
     prepare(doc, cache)
-    before = {key[1][1]: data for key, data in cache.items()}
+    before = {key[1][1]: data for key, (data, _) in cache.items()}
+    old_path = doc.parts[2].views["front"].paths[0]
     doc.parts[2].views["front"].paths = [ellipse_path(0, 0, 1, 1)]
     model = prepare(doc, cache)
-    after = {key[1][1]: data for key, data in cache.items()}
+    after = {key[1][1]: data for key, (data, _) in cache.items()}
     assert [after[p.id] is before[p.id] for p in doc.parts] == [True, True, False, True]
     assert len(model.parts) == 4
+    # every cached part holds the objects its key names by id, so none of those ids can be
+    # taken by a new object that would then pass for the old one
+    held = {id(obj) for _, objects in cache.values() for obj in objects}
+    assert id(doc.parts[2].views["front"].paths[0].points) in held and id(old_path) not in held
 
 
 def test_a_lone_top_view_spins_with_yaw():
@@ -296,3 +301,21 @@ def test_a_lone_top_view_spins_with_yaw():
         expected = (view_rotation(90, yaw) @ [1.0, 0.0, 0.0])[:2]  # where the model's x axis appears
         difference = np.degrees(np.arctan2(axis[1], axis[0]) - np.arctan2(expected[1], expected[0]))
         assert (difference + 90) % 180 - 90 == pytest.approx(0.0, abs=1.0)
+
+
+def test_a_part_field_set_by_a_command_shows_at_the_next_call():
+    """The interpolation tables what its preparation fixed, not the part's own fields: a stroke,
+    a clip, a kind or a normal field set by a command (in place) shows at once."""
+    from s25d.model.document import Clip, Stroke
+
+    doc = ellipsoid_doc(three_views(), [("body", (0, 0, 0), (4, 3, 2)), ("eye", (0, 0, 3), (1, 1, 1))])
+    history = History(doc)
+    first, second = doc.parts[0].id, doc.parts[1].id
+    before = _shape(interpolate_view(doc, 10.0, 20.0), second)
+    assert before.clip is None and before.stroke is None and before.normal_field == "paper"
+    history.push(SetValue(("parts", second, "clip"), Clip(first)))
+    history.push(SetValue(("parts", second, "stroke"), Stroke(width=3.0)))
+    history.push(SetValue(("parts", second, "normal_field"), "shape-aware"))
+    after = _shape(interpolate_view(doc, 10.0, 20.0), second)
+    assert after.clip == Clip(first) and after.stroke == Stroke(width=3.0) and after.normal_field == "shape-aware"
+    np.testing.assert_array_equal(after.paths[0], before.paths[0])

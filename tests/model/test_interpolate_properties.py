@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from model_builders import ellipse_path, square_path
 
+from model_builders import ellipse_path, square_path
 from s25d.model.document import BezierPath, Document, KeyView, Part, PartView
 from s25d.model.interpolate import Interpolator
 

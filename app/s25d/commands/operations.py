@@ -16,8 +16,9 @@ from __future__ import annotations
 
 import copy
 import functools
+from collections.abc import Hashable
 from dataclasses import dataclass, field
-from typing import Any, Hashable
+from typing import Any
 
 from s25d.model.document import Document, note_edit
 
@@ -63,23 +64,24 @@ def _index_of(items: list, item_id: Any) -> int:
 
 
 def _noting_edits(method: Any) -> Any:
-    """``apply``/``revert`` that records the edit afterwards (model.document.note_edit), so
-    that cached interpolations look for what changed before they draw again."""
+    """``apply``/``revert`` that records the edit afterwards in the document's revision
+    (model.document.note_edit), so that its interpolator looks for what changed before it
+    draws again."""
 
     @functools.wraps(method)
-    def run(self: "Command", doc: Document) -> None:
+    def run(self: Command, doc: Document) -> None:
         try:
             method(self, doc)
         finally:
-            note_edit()
+            note_edit(doc)
 
     run.notes_edits = True  # type: ignore[attr-defined]
     return run
 
 
 class Command:
-    """Base of all operations; every subclass's ``apply`` and ``revert`` record the edit
-    (``model.document.note_edit``) when they return."""
+    """Base of all operations; every subclass's ``apply`` and ``revert`` record the edit in the
+    document's ``revision`` (``model.document.note_edit``) when they return."""
 
     label: str = ""
     merge_key: Hashable | None = None
@@ -97,7 +99,7 @@ class Command:
     def revert(self, doc: Document) -> None:
         raise NotImplementedError
 
-    def merge(self, other: "Command") -> bool:
+    def merge(self, other: Command) -> bool:
         """Absorb ``other`` (applied after self); True when merged."""
         return False
 
@@ -220,17 +222,23 @@ class PutEntry(Command):
     def apply(self, doc: Document) -> None:
         entries = resolve(doc, self.path)
         self._old = entries.get(self.key, _MISSING)
+        self._order = list(entries)
         if self.value is None:
             entries.pop(self.key, None)
         else:
             entries[self.key] = copy.deepcopy(self.value)
 
     def revert(self, doc: Document) -> None:
+        """The entry back, in its place among the others (the file lists them in that order)."""
         entries = resolve(doc, self.path)
         if self._old is _MISSING:
             entries.pop(self.key, None)
-        else:
-            entries[self.key] = self._old
+            return
+        entries[self.key] = self._old
+        restored = dict(entries)
+        entries.clear()
+        entries.update((key, restored.pop(key)) for key in self._order if key in restored)
+        entries.update(restored)
 
 
 @dataclass
@@ -256,7 +264,7 @@ class Compound(Command):
         pairs = list(zip(self.commands, other.commands))
         if len(self.commands) != len(other.commands) or not all(_mergeable(a, b) for a, b in pairs):
             return False
-        return all([a.merge(b) for a, b in pairs])
+        return all([a.merge(b) for a, b in pairs])  # noqa: C419 - a list: every pair merges, none is skipped
 
     def is_noop(self) -> bool:
         return all(command.is_noop() for command in self.commands)

@@ -126,7 +126,7 @@ def check_png(data: bytes, where: str) -> tuple[int, int]:
     try:
         with Image.open(io.BytesIO(data), formats=["PNG"]) as image:
             image.verify()
-    except Exception as error:  # Pillow raises many types for damaged data
+    except Exception as error:  # noqa: BLE001 - Pillow raises many types for damaged data
         raise S25DFormatError(f"{where}: corrupt PNG ({type(error).__name__}: {str(error)[:80]})") from None
     return width, height
 
@@ -223,7 +223,9 @@ def save_document(doc: Document, path: str | os.PathLike[str], thumbnail: Thumbn
 def write_atomically(target: Path, blob: bytes) -> None:
     """Temporary file in the same folder, written, fsynced, then os.replace'd over ``target``.
 
-    A symbolic link is followed, so the file it points to is replaced, not the link.
+    A symbolic link is followed, so the file it points to is replaced, not the link. The
+    temporary file's name carries this process's id (``.NAME.PID.XXXX.tmp``), so that one left
+    by a process that was killed mid-save is recognised and removed (``remove_stale_temporaries``).
     """
     if target.is_symlink():
         target = Path(os.path.realpath(target))
@@ -232,9 +234,10 @@ def write_atomically(target: Path, blob: bytes) -> None:
         mode = os.stat(target).st_mode & 0o7777
     except OSError:
         mode = 0o644
+    remove_stale_temporaries(target)
     temp_name = ""
     try:
-        handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+        handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.{os.getpid()}.", suffix=".tmp", dir=folder)
         try:
             _write_all(handle, blob)
             os.fsync(handle)
@@ -272,6 +275,39 @@ def _fsync_folder(folder: Path) -> None:
         pass
     finally:
         os.close(handle)
+
+
+def remove_stale_temporaries(target: str | os.PathLike[str]) -> list[Path]:
+    """Remove the temporary files that saves of ``target`` left beside it when their process
+    died (killed, crashed, power cut) before moving them over it; the ones of live processes,
+    still being written, stay. Returns what was removed."""
+    target = Path(target)
+    removed = []
+    try:
+        candidates = list(target.parent.glob(f".{glob_escape(target.name)}.*.tmp"))
+    except OSError:
+        return []
+    for candidate in candidates:
+        pid = candidate.name[len(target.name) + 2:].split(".", 1)[0]
+        if pid.isdigit() and not _process_alive(int(pid)):
+            _remove_quietly(str(candidate))
+            removed.append(candidate)
+    return removed
+
+
+def glob_escape(name: str) -> str:
+    """``name`` with glob's special characters taken literally."""
+    return "".join(f"[{c}]" if c in "*?[" else c for c in name)
+
+
+def _process_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True  # it exists, owned by someone else
+    return True
 
 
 def _remove_quietly(name: str) -> None:

@@ -20,8 +20,11 @@ from s25d.errors import S25DFormatError
 from s25d.io import limits
 from s25d.io.json_strict import format_path
 from s25d.io.migrations import CURRENT, migrate, version_text
+from s25d.model.clips import clip_targets, cycle_through
 from s25d.model.document import (
+    NORMAL_FIELDS,
     BezierPath,
+    Clip,
     Document,
     KeyView,
     Light,
@@ -38,9 +41,10 @@ _NUMBER = (int, float)
 
 DOCUMENT_KEYS = frozenset({"format_version", "generator", "name", "background", "light_space", "key_views", "lights", "materials", "parts"})
 KEY_VIEW_KEYS = frozenset({"id", "name", "pitch", "yaw"})
-LIGHT_KEYS = frozenset({"id", "direction", "color", "intensity"})
+LIGHT_KEYS = frozenset({"id", "direction", "color", "intensity", "cast_shadows", "shadow_softness", "shadow_strength"})
 MATERIAL_KEYS = frozenset({"id", "name", "effect", "effect_version", "params", "fallback"})
-PART_KEYS = frozenset({"id", "name", "kind", "fill_rule", "stroke", "material", "locked", "hidden", "views"})
+PART_KEYS = frozenset({"id", "name", "kind", "fill_rule", "normal_field", "stroke", "material", "locked", "hidden", "clip", "views"})
+CLIP_KEYS = frozenset({"part", "mode"})
 STROKE_KEYS = frozenset({"width", "color", "cap", "join"})
 PART_VIEW_KEYS = frozenset({"view", "visible", "fill", "material", "depth", "anchor", "paths", "constraints"})
 PATH_KEYS = frozenset({"closed", "points"})
@@ -199,7 +203,24 @@ def document_from_json(data: Any, source: str = "file") -> Document:
         part = _read_part(reader, item, ("parts", index), view_ids, doc.materials)
         reader.unique(parts_seen, part.id, ("parts", index, "id"), "parts")
         doc.parts.append(part)
+    _check_clips(reader, doc.parts)
     return doc
+
+
+def _check_clips(reader: _Reader, parts: list[Part]) -> None:
+    """Every clip names another part of the document, and no chain of clips comes back to
+    where it started (model/clips.py)."""
+    index_of = {part.id: index for index, part in enumerate(parts)}
+    targets = clip_targets(parts)
+    for index, part in enumerate(parts):
+        if part.clip is None:
+            continue
+        steps: Steps = ("parts", index, "clip", "part")
+        if part.clip.part not in index_of:
+            reader.fail(steps, f"names part {part.clip.part!r} that is not in the document")
+        cycle = cycle_through(targets, part.id)
+        if cycle is not None:
+            reader.fail(steps, "clips form a cycle: " + " -> ".join(cycle))
 
 
 def _read_key_views(reader: _Reader, obj: dict) -> list[KeyView]:
@@ -236,6 +257,9 @@ def _read_lights(reader: _Reader, obj: dict) -> list[Light]:
             direction=reader.vector(value, "direction", steps, (0.4, 0.5, 0.77), 3, -limits.MAX_COORDINATE, limits.MAX_COORDINATE),
             color=reader.vector(value, "color", steps, (1.0, 1.0, 1.0), 3, 0.0, 1.0),
             intensity=reader.number(value, "intensity", steps, 1.0, 0.0, limits.MAX_INTENSITY),
+            cast_shadows=reader.boolean(value, "cast_shadows", steps, False),
+            shadow_softness=reader.number(value, "shadow_softness", steps, 0.3, 0.0, 1.0),
+            shadow_strength=reader.number(value, "shadow_strength", steps, 1.0, 0.0, 1.0),
             extras=extras,
         )
         if not any(light.direction):
@@ -275,6 +299,7 @@ def _read_part(reader: _Reader, item: Any, steps: Steps, view_ids: set[str], mat
         name=reader.string(value, "name", steps),
         kind=reader.choice(value, "kind", steps, "fill", ("fill", "stroke")),
         fill_rule=reader.choice(value, "fill_rule", steps, "nonzero", ("nonzero", "evenodd")),
+        normal_field=reader.choice(value, "normal_field", steps, "paper", NORMAL_FIELDS),
         material=reader.reference(value, "material", steps, materials, "material"),
         locked=reader.boolean(value, "locked", steps, False),
         hidden=reader.boolean(value, "hidden", steps, False),
@@ -283,6 +308,9 @@ def _read_part(reader: _Reader, item: Any, steps: Steps, view_ids: set[str], mat
     stroke = reader.get(value, "stroke", steps, None)
     if stroke is not None:
         part.stroke = _read_stroke(reader, stroke, steps + ("stroke",))
+    clip = reader.get(value, "clip", steps, None)
+    if clip is not None:
+        part.clip = _read_clip(reader, clip, steps + ("clip",))
     for index, entry in enumerate(reader.array(value, "views", steps, limits.MAX_KEY_VIEWS)):
         view_steps = steps + ("views", index)
         view_id, part_view = _read_part_view(reader, entry, view_steps, view_ids, materials)
@@ -290,6 +318,16 @@ def _read_part(reader: _Reader, item: Any, steps: Steps, view_ids: set[str], mat
             reader.fail(view_steps + ("view",), f"key view {view_id!r} is listed twice in this part")
         part.views[view_id] = part_view
     return part
+
+
+def _read_clip(reader: _Reader, item: Any, steps: Steps) -> Clip:
+    """A part's clip; whether its part exists is checked once every part is read."""
+    value, extras = reader.object(item, steps, CLIP_KEYS)
+    return Clip(
+        part=reader.ident(value, "part", steps),
+        mode=reader.choice(value, "mode", steps, "inside", ("inside", "outside")),
+        extras=extras,
+    )
 
 
 def _read_stroke(reader: _Reader, item: Any, steps: Steps) -> Stroke:
@@ -392,7 +430,7 @@ def document_to_json(doc: Document) -> dict[str, Any]:
         ],
         "lights": [
             _with_extras({"id": light.id, "direction": _floats(light.direction), "color": _floats(light.color),
-                          "intensity": float(light.intensity)}, light.extras)
+                          "intensity": float(light.intensity), **_shadow_fields(light)}, light.extras)
             for light in doc.lights
         ],
         "materials": [_material_json(material) for material in doc.materials.values()],
@@ -422,10 +460,12 @@ def _part_json(part: Part) -> dict[str, Any]:
         "name": part.name,
         "kind": part.kind,
         "fill_rule": part.fill_rule,
+        "normal_field": part.normal_field,
         "stroke": stroke,
         "material": part.material,
         "locked": bool(part.locked),
         "hidden": bool(part.hidden),
+        "clip": None if part.clip is None else _with_extras({"part": part.clip.part, "mode": part.clip.mode}, part.clip.extras),
         "views": [_part_view_json(view_id, view) for view_id, view in part.views.items()],
     }, part.extras)
 
@@ -452,6 +492,18 @@ def _path_json(path: BezierPath) -> dict[str, Any]:
 
 def _floats(values: Any) -> list[float]:
     return [float(v) for v in values]
+
+
+def _shadow_fields(light: Light) -> dict[str, Any]:
+    """A light's shadow members (1.1), written only when it casts shadows or they differ from the
+    defaults, so that a file without shadows reads as it did in 1.0."""
+    default = Light(light.id)
+    fields = {"cast_shadows": bool(light.cast_shadows), "shadow_softness": float(light.shadow_softness),
+              "shadow_strength": float(light.shadow_strength)}
+    if fields == {"cast_shadows": default.cast_shadows, "shadow_softness": default.shadow_softness,
+                  "shadow_strength": default.shadow_strength}:
+        return {}
+    return fields
 
 
 def _with_extras(known: dict[str, Any], extras: dict[str, Any]) -> dict[str, Any]:

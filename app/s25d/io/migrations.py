@@ -5,9 +5,10 @@ minor is migrated step by step (one function per step in ``STEPS``), a newer min
 read as it is (minor versions only add optional fields, which this reader keeps in
 ``extras``). Another major version is refused with a message that says which.
 
-Adding format 1.1: set ``CURRENT = (1, 1)`` and register ``STEPS[(1, 0)] = ((1, 1), fn)``
-where ``fn`` turns a 1.0 dict into a 1.1 dict; add a test for ``fn``. 1.0 is the first
-published version, so ``STEPS`` is empty today.
+Adding format 1.N: set ``CURRENT = (1, N)`` and register ``STEPS[(1, N - 1)] = ((1, N), fn)``
+where ``fn`` turns a 1.(N-1) dict into a 1.N dict; add a test for ``fn``. 1.1 added the
+optional ``clip`` of a part (docs/FORMAT.md), whose absence means what 1.0 meant, so its
+step changes nothing but the version.
 """
 from __future__ import annotations
 
@@ -20,8 +21,15 @@ from s25d.errors import S25DFormatError
 Version = tuple[int, int]
 Migration = Callable[[dict[str, Any]], dict[str, Any]]
 
-CURRENT: Version = (1, 0)
-STEPS: dict[Version, tuple[Version, Migration]] = {}
+CURRENT: Version = (1, 1)
+
+
+def _to_1_1(data: dict[str, Any]) -> dict[str, Any]:
+    """1.0 -> 1.1: a part without ``clip`` is not clipped, as in 1.0; nothing to change."""
+    return data
+
+
+STEPS: dict[Version, tuple[Version, Migration]] = {(1, 0): ((1, 1), _to_1_1)}
 
 _VERSION = re.compile(r"(0|[1-9][0-9]{0,5})\.(0|[1-9][0-9]{0,5})\Z")
 

@@ -93,6 +93,16 @@ def solve_anchor(observations: Iterable[tuple[float, float, np.ndarray, float | 
     return _inverse3(normal) @ (a.T @ np.array(values))
 
 
+def anchor_residuals(observations: Sequence[tuple[float, float, np.ndarray, float | None]]) -> tuple[np.ndarray, np.ndarray]:
+    """The least-squares 3D anchor of (pitch, yaw, anchor2d, depth hint) observations and, per
+    observation, the distance between its 2D anchor and the 3D anchor's projection there."""
+    anchor = solve_anchor(observations)
+    projected = [view_rotation(pitch, yaw)[:2] @ anchor for pitch, yaw, _, _ in observations]
+    residuals = np.array([float(np.hypot(*(np.asarray(a2d, dtype=float) - p)))
+                          for (_, _, a2d, _), p in zip(observations, projected)])
+    return anchor, residuals
+
+
 RIDGE = 1e-9
 """Tikhonov term of the anchor solve: a direction no view constrains goes to 0."""
 

@@ -1,8 +1,8 @@
 """Preprocessing of a part for interpolation: corresponding samples across key views.
 
 Every subpath (and every shading constraint) of a part becomes a *track*: the same
-number of points in each key view that holds the part, relative to the part's 2D anchor
-in that view, resampled by arc length, with the same winding and start points chosen to
+number of points in each key view that holds the part, relative to the projection of the
+part's 3D anchor in that view (the drawing's offset from it kept), resampled by arc length, with the same winding and start points chosen to
 lie closest to the part's reference view. ``prepared.py`` concatenates the tracks of
 all parts so that an interpolation is one weighted sum over arrays.
 
@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from s25d.model.anchors import is_pole, outline_centroid, pole_roll, solve_anchor
-from s25d.model.document import BezierPath, Part, PartView
+from s25d.model.anchors import is_pole, outline_centroid, pole_roll, solve_anchor, view_rotation
+from s25d.model.document import BezierPath, ConstraintKind, Part, PartView
 from s25d.model.geometry import align_closed, align_open, angle_table, centroid, flatten_path, resample, signed_area
 from s25d.model.pole_alignment import CORRECTION_STEPS, SIDE_PITCH, correction_table, correction_yaws
 from s25d.model.view_weights import ViewWeights
@@ -50,7 +50,7 @@ class PoleCurve:
     """A closed track in a top or bottom view, densely sampled, to re-pick its start per call."""
 
     track: int  # index among the part's tracks
-    dense: np.ndarray  # (POLE_OVERSAMPLING * count, 2) anchor-relative, unrotated
+    dense: np.ndarray  # (POLE_OVERSAMPLING * count, 2) about the anchor's projection (offset kept), unrotated
     table: np.ndarray  # (ANGLE_TABLE_SIZE + 1,) arc fraction per polar angle (geometry.angle_table)
     turn: float  # +1 counter-clockwise, -1 clockwise (holes)
     alpha0: float  # polar angle of the dense curve's first point
@@ -66,7 +66,7 @@ class PartData:
     track_holds: list[np.ndarray]  # per track (V,) views its weights run over
     samples: list[np.ndarray]  # per track (V, count, 2)
     pole_curves: dict[int, list[PoleCurve]]  # per pole view
-    constraint_info: dict[int, tuple[str, bool]]  # local track -> (kind, flip)
+    constraint_info: dict[int, tuple[ConstraintKind, bool]]  # local track -> (kind, flip)
     hold: np.ndarray  # (V,)
     visible: np.ndarray  # (V,)
     fills: np.ndarray  # (V, 4)
@@ -145,7 +145,7 @@ class _PartBuilder:
         self.track_holds: list[np.ndarray] = []
         self.samples: list[np.ndarray] = []
         self.pole_curves: dict[int, list[PoleCurve]] = {}
-        self.constraint_info: dict[int, tuple[str, bool]] = {}
+        self.constraint_info: dict[int, tuple[ConstraintKind, bool]] = {}
         self.cursor = 0
 
     def build(self, part: Part) -> PartData | None:
@@ -163,6 +163,7 @@ class _PartBuilder:
         self._add_paths(shapes, hold)
         self._add_constraints(part, shapes, hold)
         self._correct_pole_starts()
+        self._keep_offsets(shapes, anchor)
         return PartData(self.tracks, self.track_holds, self.samples, self.pole_curves, self.constraint_info,
                         hold, visible, fills, materials, anchor)
 
@@ -182,7 +183,7 @@ class _PartBuilder:
 
     def _add_constraints(self, part: Part, shapes: list[_ViewShape], hold: np.ndarray) -> None:
         by_id: dict[str, dict[int, np.ndarray]] = {}
-        info: dict[str, tuple[str, bool]] = {}
+        info: dict[str, tuple[ConstraintKind, bool]] = {}
         for s in shapes:
             for constraint in part.views[self.view_ids[s.view]].constraints:
                 if len(constraint.path.points) < 2:
@@ -239,6 +240,22 @@ class _PartBuilder:
             return samples if forward <= backward else samples[::-1].copy()
         return align_open(ref_samples, samples)
 
+
+    def _keep_offsets(self, shapes: list[_ViewShape], anchor: np.ndarray) -> None:
+        """Add each view's 2D offset of its drawn anchor from the 3D anchor's projection to that
+        view's samples (Rivers et al. keep it too): the weighted sum then blends the offsets
+        between views as it blends the shapes, continuously, and at a key view the part is
+        exactly where it was drawn, even where the views' anchors contradict each other. It
+        costs a frame nothing. Pole views' dense curves take it in their drawn frame, so it
+        turns with the drawing."""
+        for shape in shapes:
+            offset = shape.anchor - view_rotation(*self.orientations[shape.view])[:2] @ anchor
+            if not np.any(offset):
+                continue
+            for samples in self.samples:
+                samples[shape.view] += offset
+            for curve in self.pole_curves.get(shape.view, []):
+                curve.dense = curve.dense + offset
 
     def _correct_pole_starts(self) -> None:
         """Tabulate each pole curve's start correction against the side views around it."""

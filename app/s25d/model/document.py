@@ -16,30 +16,42 @@ plane (x right, y up), relative to the view's origin, not to the anchor.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 import numpy as np
 
 RGBA = tuple[float, float, float, float]
 FillRule = Literal["nonzero", "evenodd"]
+LineCap = Literal["butt", "round", "square"]
+LineJoin = Literal["miter", "round", "bevel"]
+NormalField = Literal["paper", "shape-aware"]
+NORMAL_FIELDS: tuple[NormalField, ...] = ("paper", "shape-aware")
 PartKind = Literal["fill", "stroke"]
 ConstraintKind = Literal["crease", "ridge"]
+ClipMode = Literal["inside", "outside"]
 LightSpace = Literal["view", "model"]
 
 
-_EDITS = [0]
+def note_edit(doc: Document) -> None:
+    """Record that ``doc`` was edited (every command does, after apply and revert): its
+    ``revision`` goes up, and its interpolator checks what changed before its next frame."""
+    doc.revision += 1
 
 
-def note_edit() -> None:
-    """Record that some document was edited (every command does, after apply and revert): the
-    interpolator then checks the documents it caches for what changed before its next frame."""
-    _EDITS[0] += 1
+class DerivedCache:
+    """What is derived from one document and kept with it (its interpolator: model/interpolate.py).
 
+    A copy of the document (``copy``, ``deepcopy``, ``pickle``) gets an empty one and derives its
+    own: nothing derived from a document is ever copied with it, or taken for another's."""
 
-def edit_count() -> int:
-    """How many edits ``note_edit`` has recorded in this process."""
-    return _EDITS[0]
+    __slots__ = ("values",)
+
+    def __init__(self) -> None:
+        self.values: dict[str, Any] = {}
+
+    def __reduce__(self) -> tuple[type, tuple[()]]:
+        return (DerivedCache, ())
 
 
 def _points(value: Any) -> np.ndarray:
@@ -76,7 +88,7 @@ class BezierPath:
             idx = idx % len(pts)
         return pts[idx]
 
-    def copy(self) -> "BezierPath":
+    def copy(self) -> BezierPath:
         return BezierPath(self.points.copy(), self.closed, dict(self.extras))
 
     def __eq__(self, other: object) -> bool:
@@ -89,7 +101,7 @@ class BezierPath:
         )
 
     @staticmethod
-    def smooth_through(points: Any, closed: bool = True) -> "BezierPath":
+    def smooth_through(points: Any, closed: bool = True) -> BezierPath:
         """A smooth path through ``points``: cubic segments with Catmull-Rom tangents (each
         anchor's handles along the line from its previous to its next point, a sixth of that
         line long), so neighbouring segments join with the same tangent; the ends of an open
@@ -116,7 +128,7 @@ class BezierPath:
         return BezierPath(ctrl, closed)
 
     @staticmethod
-    def from_polyline(points: Any, closed: bool = True) -> "BezierPath":
+    def from_polyline(points: Any, closed: bool = True) -> BezierPath:
         """A path whose segments are straight lines through ``points``."""
         p = _points(points)
         q = np.roll(p, -1, axis=0) if closed else p[1:]
@@ -135,8 +147,8 @@ class Stroke:
 
     width: float = 2.0
     color: RGBA = (0.0, 0.0, 0.0, 1.0)
-    cap: Literal["butt", "round", "square"] = "round"
-    join: Literal["miter", "round", "bevel"] = "round"
+    cap: LineCap = "round"
+    join: LineJoin = "round"
     extras: dict[str, Any] = field(default_factory=dict)
 
 
@@ -169,11 +181,25 @@ class PartView:
 
 
 @dataclass
+class Clip:
+    """Where a part may be seen: inside another part's outline (eyes in a head) or outside it
+    (a hole). The outline is the other part's, blended at the same orientation and itself
+    clipped by that part's own clip (so clips nest); see docs/FORMAT.md, section 3.5."""
+
+    part: str
+    mode: ClipMode = "inside"
+    extras: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
 class Part:
     """One shape seen from several key views; ``views`` maps key-view id to PartView.
 
     The drawing order of parts is their order in ``Document.parts`` (first = back), and
-    breaks depth ties. ``material`` is the default for views that do not name one.
+    breaks depth ties. ``material`` is the default for views that do not name one;
+    ``clip`` restricts where the part is seen (``Clip``). ``normal_field`` picks how its
+    shading normals are propagated from the contour: the paper's eq. (1) or the
+    shape-aware field that follows bent tubes (s25d.render.cpu.medial).
     """
 
     id: str
@@ -186,6 +212,8 @@ class Part:
     locked: bool = False
     hidden: bool = False
     extras: dict[str, Any] = field(default_factory=dict)
+    clip: Clip | None = None
+    normal_field: NormalField = "paper"
 
 
 @dataclass
@@ -226,6 +254,12 @@ class Light:
     color: tuple[float, float, float] = (1.0, 1.0, 1.0)
     intensity: float = 1.0
     extras: dict[str, Any] = field(default_factory=dict)
+    # Cast shadows and self-shadowing (render/cpu/shadows.py, render/gl/shadow_pass.py): whether
+    # the light casts them, the edge's softness (0 hard, 1 soft: the penumbra widens with the
+    # distance from the occluder) and how much of the light a shadow takes away (0 none, 1 all).
+    cast_shadows: bool = False
+    shadow_softness: float = 0.3
+    shadow_strength: float = 1.0
 
 
 @dataclass
@@ -246,6 +280,9 @@ class Document:
     assets: dict[str, bytes] = field(default_factory=dict)
     unknown_assets: dict[str, bytes] = field(default_factory=dict)
     extras: dict[str, Any] = field(default_factory=dict)
+    revision: int = field(default=0, init=False, repr=False, compare=False)  # edits recorded (note_edit)
+    derived: DerivedCache = field(default_factory=DerivedCache, init=False, repr=False, compare=False)
+    _positions: dict[str, int] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def key_view(self, view_id: str) -> KeyView:
         for view in self.key_views:
@@ -254,16 +291,19 @@ class Document:
         raise KeyError(view_id)
 
     def part(self, part_id: str) -> Part:
-        for part in self.parts:
-            if part.id == part_id:
-                return part
-        raise KeyError(part_id)
+        return self.parts[self.part_index(part_id)]
 
     def part_index(self, part_id: str) -> int:
-        for index, part in enumerate(self.parts):
-            if part.id == part_id:
-                return index
-        raise KeyError(part_id)
+        """The position of the part in ``parts``, looked up in a remembered index that is checked
+        at each hit and rebuilt on a miss (``parts`` is edited in place by commands)."""
+        index = self._positions.get(part_id)
+        parts = self.parts
+        if index is not None and index < len(parts) and parts[index].id == part_id:
+            return index
+        self._positions = {part.id: i for i, part in reversed(list(enumerate(parts)))}
+        if part_id not in self._positions:
+            raise KeyError(part_id)
+        return self._positions[part_id]
 
     def material_of(self, part: Part, view_id: str | None = None) -> Material | None:
         """The material a part uses (in a given key view, else its default), or None (solid)."""
@@ -272,3 +312,22 @@ class Document:
             ref = part.views[view_id].material
         ref = ref or part.material
         return self.materials.get(ref) if ref else None
+
+
+def with_normal_field(doc: Document, normal_field: NormalField) -> Document:
+    """A copy of ``doc`` (parts copied, geometry shared) whose every part uses ``normal_field``:
+    the one-render override of ``s25d render --normal-field`` and ``s25d bench --normal-field``."""
+    return replace(doc, parts=[replace(part, normal_field=normal_field) for part in doc.parts])
+
+
+def with_lights(doc: Document, shadows: bool = False, light: tuple[float, float, float] | None = None) -> Document:
+    """A copy of ``doc`` (lights copied, the rest shared) for one render, bake or turntable:
+    ``light`` replaces its lights by one directional light toward that view-space direction
+    (y up, z toward the viewer); ``shadows`` makes every light cast shadows. The options
+    ``--light X,Y,Z`` and ``--shadows`` of ``s25d render``, ``bake`` and ``turntable``."""
+    if light is None and not shadows:
+        return doc
+    lights = [Light("light", tuple(float(v) for v in light))] if light is not None else list(doc.lights)  # type: ignore[arg-type]
+    if shadows:
+        lights = [replace(item, cast_shadows=True) for item in lights]
+    return replace(doc, lights=lights, light_space="view" if light is not None else doc.light_space)

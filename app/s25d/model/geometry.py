@@ -10,8 +10,17 @@ import numpy as np
 
 from s25d.model.document import BezierPath
 
+
+def as_complex(points: np.ndarray) -> np.ndarray:
+    """(..., N, 2) float64 points as (..., N) complex x + iy, sharing their memory when they are
+    contiguous float64 (a turn is then one multiply, a distance one ``abs``)."""
+    return np.ascontiguousarray(points, dtype=np.float64).view(np.complex128)[..., 0]
+
 SAMPLES_PER_SEGMENT = 32
 """Points per cubic segment when a Bézier path is flattened before resampling."""
+
+CIRCLE_K = 0.5522847498
+"""Handle length, as a share of the radius, of the four cubic Bézier segments that draw a circle."""
 
 
 def flatten_path(path: BezierPath, per_segment: int = SAMPLES_PER_SEGMENT) -> np.ndarray:

@@ -1,14 +1,25 @@
 """The model at any orientation: ``interpolate_view(doc, pitch, yaw) -> ViewAt``.
 
 Rivers et al. 2010: the key views' weights come from a Delaunay triangulation of the
-(yaw, pitch) plane (``view_weights``); each part's anchor-relative shape is the weighted
-sum of its corresponding samples in the key views that hold it (``correspondence``),
-placed at its 3D anchor rotated to the orientation (``anchors``).
+(yaw, pitch) plane (``view_weights``); each part's shape is the weighted sum of its
+corresponding samples in the key views that hold it (``correspondence``), placed at its 3D
+anchor rotated to the orientation (``anchors``). Each view's samples hold its drawing's
+offset from the 3D anchor's projection, so the sum blends the offsets too: at a key view
+every part is exactly where and as it was drawn, whether or not the views' anchors agree.
 
 Appear and disappear: a part's *presence* is the total weight of the key views where it
 is drawn and visible. It is drawn fully at presence >= ``APPEAR_THRESHOLD + FADE``,
 not at all below ``APPEAR_THRESHOLD - FADE``, and fades linearly (``ShapeAt.opacity``)
 in between. Its shape blends only the views that hold it, so it never collapses.
+
+Guesses (the editor's view, ``guesses=True``): a part whose drawings do not carry all the
+weight here (at a key view where it is not drawn, or turning toward one) is shown whole as
+its *guess*, flagged ``ShapeAt.guess``: the blend of the weighing views that hold it, as a
+render shapes it; where none of them holds it (at a key view it is not drawn in), the blend
+of its own drawn views by a triangulation of those alone, as if the views without it did
+not exist (what Rivers et al.'s tool shows at a new key view). Its opacity follows only the
+visibility of the views that hold it. Renders and exports never ask for guesses: there the
+fade rules above apply.
 
 Depth order: parts are sorted by depth, back to front; depths closer than a tolerance
 (``DEPTH_TOLERANCE`` times the model's size) tie, and ties keep the drawing order, so
@@ -22,12 +33,14 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from s25d.model.anchors import pole_roll_angle, view_rotation
-from s25d.model.document import Document, edit_count
+from s25d.model.document import ConstraintKind, DerivedCache, Document
 from s25d.model.pole_alignment import lookup, start_fractions
 from s25d.model.prepared import PartCache, PoleTracks, PreparedModel, document_signature, prepare, views_signature
 from s25d.model.view import ConstraintAt, ShapeAt, ViewAt
@@ -36,6 +49,7 @@ from s25d.model.view_weights import ViewWeights, wrap_yaw
 APPEAR_THRESHOLD = 0.5
 FADE = 0.1
 DEPTH_TOLERANCE = 1e-7
+GUESS_TOLERANCE = 1e-9
 
 
 class Interpolator:
@@ -55,7 +69,9 @@ class Interpolator:
         self._model: PreparedModel | None = None
         self._weights: ViewWeights | None = None
         self._parts: PartCache = {}
-        self._per_model: tuple[PreparedModel, list[list[int]], np.ndarray, tuple[np.ndarray, ...]] | None = None  # see _model_tables
+        self._per_model: _ModelTables | None = None  # see _model_tables
+        self._own_model: PreparedModel | None = None
+        self._own: dict[tuple[int, ...], ViewWeights] = {}  # see _own_weights
 
     @property
     def doc(self) -> Document:
@@ -64,6 +80,11 @@ class Interpolator:
             raise ReferenceError("the document of this Interpolator no longer exists")
         return doc
 
+    def holds(self, doc: Document) -> bool:
+        """Whether this interpolates ``doc`` itself (not a copy of it)."""
+        mine = self._doc() if isinstance(self._doc, weakref.ref) else self._doc
+        return mine is doc
+
     def invalidate(self) -> None:
         """Forget all preprocessing (after editing geometry arrays in place)."""
         self._signature = None
@@ -71,26 +92,32 @@ class Interpolator:
         self._model = None
         self._parts.clear()
 
+    def prepare(self, progress: Callable[[int, int], bool] | None = None) -> PreparedModel:
+        """Preprocess the document now, reporting ``progress(done, total)`` (see ``prepared.prepare``);
+        what the next frames read. Raises PreparationCancelled when progress says stop."""
+        doc = self.doc
+        signature = document_signature(doc)
+        if self._model is None or signature != self._signature:
+            self._model = prepare(doc, self._parts, progress)
+            if self._weights is None or self._signature is None or signature[0] != self._signature[0]:
+                self._weights = ViewWeights(self._model.orientations)
+            self._signature = signature
+        self._shallow = (doc.revision, id(doc.parts), tuple(map(id, doc.parts)), views_signature(doc))
+        return self._model
+
     @property
     def model(self) -> PreparedModel:
         """The preprocessed document, rebuilt (changed parts only) when it has changed.
 
         The full fingerprint (every part, view, path and array by identity: ~600 calls on the
         bunny, a fifth of a frame's interpolation) is taken only after an edit was recorded
-        (``model.document.note_edit``: every command records its own) or when the key views or
+        (``Document.revision``: every command counts its own) or when the key views or
         the list of parts differ; in between, that shallow check is all a frame pays."""
         doc = self.doc
-        shallow = (edit_count(), id(doc.parts), tuple(map(id, doc.parts)), views_signature(doc))
+        shallow = (doc.revision, id(doc.parts), tuple(map(id, doc.parts)), views_signature(doc))
         if self._model is not None and shallow == self._shallow:
             return self._model
-        signature = document_signature(doc)
-        if self._model is None or signature != self._signature:
-            self._model = prepare(doc, self._parts)
-            if self._weights is None or self._signature is None or signature[0] != self._signature[0]:
-                self._weights = ViewWeights(self._model.orientations)
-            self._signature = signature
-        self._shallow = shallow
-        return self._model
+        return self.prepare()
 
     def weights(self, pitch: float, yaw: float) -> np.ndarray:
         """The key views' barycentric weights at (pitch, yaw), in doc.key_views order."""
@@ -98,8 +125,11 @@ class Interpolator:
         assert self._weights is not None
         return self._weights(pitch, yaw)
 
-    def view_at(self, pitch: float, yaw: float) -> ViewAt:
-        """Every visible part at (pitch, yaw), back to front; ValueError for a non-finite angle."""
+    def view_at(self, pitch: float, yaw: float, guesses: bool = False) -> ViewAt:
+        """Every visible part at (pitch, yaw), back to front; ValueError for a non-finite angle.
+
+        ``guesses``: show every part, those not wholly drawn here as their guesses (see the
+        module docstring); the editor's view."""
         if not (math.isfinite(pitch) and math.isfinite(yaw)):
             raise ValueError(f"orientation ({pitch}, {yaw}): pitch and yaw must be finite degrees")
         model = self.model
@@ -112,18 +142,28 @@ class Interpolator:
         weights = self._weights(pitch, yaw)
         part_weights = model.holds * weights
         part_total = part_weights.sum(axis=1)
-        presence = (model.visible * weights).sum(axis=1)
-        opacity = np.minimum(np.maximum((presence - (APPEAR_THRESHOLD - FADE)) / (2.0 * FADE), 0.0), 1.0)
         track_weights = model.track_holds * weights
+        if guesses:
+            guess = part_total < 1.0 - GUESS_TOLERANCE
+            part_weights, track_weights = self._guess_weights(model, part_weights, part_total, track_weights, pitch, yaw)
+            part_total = part_weights.sum(axis=1)
+            presence = (model.visible * part_weights).sum(axis=1) / np.where(part_total > 0, part_total, 1.0)
+        else:
+            guess = np.zeros(len(model.parts), dtype=bool)
+            presence = (model.visible * weights).sum(axis=1)
+        opacity = np.minimum(np.maximum((presence - (APPEAR_THRESHOLD - FADE)) / (2.0 * FADE), 0.0), 1.0)
         track_total = track_weights.sum(axis=1)
         track_weights = track_weights / np.where(track_total > 0, track_total, 1.0)[:, None]
-        points = self._blend(model, track_weights, weights, yaw)  # complex x + iy
+        points = self._blend(model, track_weights, np.flatnonzero(track_weights.any(axis=0)).tolist(), yaw)
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = view_rotation(pitch, yaw).tolist()
-        by_part, track_parts, (ax, ay, az) = self._model_tables(model)
+        tables = self._model_tables(model)
+        track_parts, (ax, ay, az) = tables.track_parts, tables.anchors
         # The rotated anchors, column by column in plain float coefficients: a (P, 3) @ (3, 3)
         # product goes through BLAS, whose code is cold at the start of every frame.
         points += (ax * complex(r00, r10) + ay * complex(r01, r11) + az * complex(r02, r12))[model.point_part]
-        points = points[model.drawn_order].view(np.float64).reshape(-1, 2)
+        if not tables.drawn_in_order:
+            points = points[model.drawn_order]
+        points = points.view(np.float64).reshape(-1, 2)
         if model.spans_depth:
             depth = ax * r20 + ay * r21 + az * r22
         else:
@@ -135,23 +175,85 @@ class Interpolator:
         fills = (normalised[:, :, None] * model.fills).sum(axis=1).tolist()  # all parts at once
         strongest = np.argmax(normalised, axis=1).tolist()
         track_share = (track_total / np.where(part_total > 0, part_total, 1.0)[track_parts]).tolist()
+        guessed, held, depths, opacities = guess.tolist(), (part_total > 0).tolist(), depth.tolist(), opacity.tolist()
+        shapes, materials, parts = result.shapes, model.materials, model.parts
         for p in order.tolist():
-            if opacity[p] <= 0.0:
+            if opacities[p] <= 0.0:
                 continue
-            result.shapes.append(self._shape(model, p, by_part[p], points, fills[p], model.materials[p][strongest[p]],
-                                             track_share, part_total[p] > 0, float(depth[p]), float(opacity[p])))
+            static, part = tables.parts[p], parts[p]  # the part's own fields read live: a command may set them
+            # in place without changing what the interpolation prepared
+            constraints = [] if not static.constraints or not held[p] else [
+                ConstraintAt(points[start:end], kind, flip)
+                for t, start, end, kind, flip in static.constraints if track_share[t] >= APPEAR_THRESHOLD
+            ]
+            shapes.append(ShapeAt(
+                part.id, [points[start:end] for start, end in static.paths], list(static.closed), part.kind,
+                part.fill_rule, tuple(fills[p]), part.stroke, materials[p][strongest[p]],
+                depths[p], opacities[p], constraints, guessed[p], part.clip, part.normal_field,
+            ))
         return result
 
-    def _blend(self, model: PreparedModel, track_weights: np.ndarray, weights: np.ndarray, yaw: float) -> np.ndarray:
+    def drawing_at(self, part_id: str, view_index: int, pitch: float, yaw: float) -> list[tuple[np.ndarray, bool]]:
+        """A part's drawing in one key view alone, placed at the part's anchor turned to (pitch,
+        yaw) (a top or bottom drawing also turned by the yaw), as (polyline, closed) pairs: the
+        editor's onion skin. [] where the part is not drawn in that view."""
+        model = self.model
+        p = next((i for i, part in enumerate(model.parts) if part.id == part_id), None)
+        if p is None or not model.holds[p, view_index]:
+            return []
+        tables = self._model_tables(model)
+        ax, ay, az = tables.anchors
+        tracks = [t for t in tables.by_part[p] if model.tracks[t].constraint is None]
+        track_weights = np.zeros((len(model.tracks), len(model.orientations)))
+        track_weights[tracks, view_index] = 1.0
+        points = self._blend(model, track_weights, [view_index], wrap_yaw(float(yaw)))
+        rotation = view_rotation(min(max(float(pitch), -90.0), 90.0), wrap_yaw(float(yaw)))
+        points += complex(*(rotation[:2] @ np.array([ax[p], ay[p], az[p]])))
+        points = points[model.drawn_order].view(np.float64).reshape(-1, 2)
+        return [(points[model.tracks[t].start:model.tracks[t].start + model.tracks[t].count], model.tracks[t].closed)
+                for t in tracks]
+
+    def _guess_weights(self, model: PreparedModel, part_weights: np.ndarray, part_total: np.ndarray,
+                       track_weights: np.ndarray, pitch: float, yaw: float) -> tuple[np.ndarray, np.ndarray]:
+        """The weights with every part that no weighing view holds given its own views' weights."""
+        empty = np.flatnonzero(part_total <= 0.0).tolist()
+        if not empty:
+            return part_weights, track_weights
+        part_weights, track_weights = part_weights.copy(), track_weights.copy()
+        track_parts = self._model_tables(model).track_parts
+        for p in empty:
+            held = tuple(np.flatnonzero(model.holds[p]).tolist())
+            own = self._own_weights(model, held)
+            part_weights[p] = 0.0
+            part_weights[p, list(held)] = own(pitch, yaw)
+            rows = track_parts == p
+            track_weights[rows] = model.track_holds[rows] * part_weights[p]
+        return part_weights, track_weights
+
+    def _own_weights(self, model: PreparedModel, held: tuple[int, ...]) -> ViewWeights:
+        """The view weights of a triangulation of the key views ``held`` alone (kept per model)."""
+        if self._own_model is not model:
+            self._own_model, self._own = model, {}
+        own = self._own.get(held)
+        if own is None:
+            own = self._own[held] = ViewWeights([model.orientations[v] for v in held])
+        return own
+
+    def _blend(self, model: PreparedModel, track_weights: np.ndarray, views: list[int], yaw: float) -> np.ndarray:
         """The weighted sum of the key views' samples, as complex x + iy (a turn is one multiply)."""
-        points = np.zeros(len(model.point_track), dtype=np.complex128)
-        for v in np.flatnonzero(weights > 0).tolist():
-            per_point = track_weights[:, v][model.point_track]
-            if model.poles[v]:
-                points += per_point * self._pole_samples(model, v, yaw)
+        points: np.ndarray | None = None
+        for v in views:
+            column = track_weights[:, v]
+            weight = float(column[0]) if len(column) and column.min() == column.max() else None
+            # One weight for every track (every part held by the view, the usual case): a scalar,
+            # not a weight per point gathered from the tracks.
+            per_point = weight if weight is not None else column[model.point_track]
+            samples = self._pole_samples(model, v, yaw) if model.poles[v] else model.complex_samples[v]
+            if points is None:
+                points = per_point * samples
             else:
-                points += per_point * model.complex_samples[v]
-        return points
+                points += per_point * samples
+        return points if points is not None else np.zeros(len(model.point_track), dtype=np.complex128)
 
     @staticmethod
     def _pole_samples(model: PreparedModel, v: int, yaw: float) -> np.ndarray:
@@ -183,60 +285,74 @@ class Interpolator:
             blended += weights[v] * view_rotation(pitch, yaw if model.poles[v] else drawn_yaw)
         return blended
 
-    def _model_tables(self, model: PreparedModel) -> tuple[list[list[int]], np.ndarray, tuple[np.ndarray, ...]]:
-        """What a frame reads of the prepared model in another arrangement, made once per model:
-        each part's tracks, each track's part and the anchors' x, y and z columns (contiguous)."""
+    def _model_tables(self, model: PreparedModel) -> _ModelTables:
+        """What a frame reads of the prepared model in another arrangement, made once per model."""
         kept = self._per_model
-        if kept is None or kept[0] is not model:
-            by_part: list[list[int]] = [[] for _ in model.parts]
-            for t, track in enumerate(model.tracks):
-                by_part[track.part].append(t)
-            columns = tuple(np.ascontiguousarray(model.anchors[:, axis], dtype=np.float64) for axis in range(3))
-            kept = self._per_model = (model, by_part, np.array([t.part for t in model.tracks], dtype=np.int64), columns)
-        return kept[1], kept[2], kept[3]
+        if kept is None or kept.model is not model:
+            kept = self._per_model = _ModelTables.of(model)
+        return kept
+
+
+@dataclass(frozen=True)
+class _PartTable:
+    """Where a part's tracks' points lie in the prepared model (what its tracks fix)."""
+
+    paths: tuple[tuple[int, int], ...]  # (start, end) of each drawn path's points
+    closed: tuple[bool, ...]
+    constraints: tuple[tuple[int, int, int, ConstraintKind, bool], ...]  # (track, start, end, kind, flip)
+
+
+@dataclass(frozen=True)
+class _ModelTables:
+    """A prepared model rearranged for a frame: each part's tracks, each track's part, the
+    anchors' x, y and z columns (contiguous), whether the points are already in drawn order,
+    and each part's track spans (so a frame's Python step per part only slices and builds)."""
+
+    model: PreparedModel
+    by_part: list[list[int]]
+    track_parts: np.ndarray
+    anchors: tuple[np.ndarray, np.ndarray, np.ndarray]
+    drawn_in_order: bool
+    parts: list[_PartTable]
 
     @staticmethod
-    def _shape(model: PreparedModel, p: int, tracks: list[int], points: np.ndarray, fill: list[float],
-               material: str | None, track_share: list[float], held: bool, depth: float, opacity: float) -> ShapeAt:
-        part = model.parts[p]
-        paths, closed, constraints = [], [], []
-        for t in tracks:
-            track = model.tracks[t]
-            polyline = points[track.start:track.start + track.count]
-            if track.constraint is None:
-                paths.append(polyline)
-                closed.append(track.closed)
-            elif held and track_share[t] >= APPEAR_THRESHOLD:
-                kind, flip = model.constraint_info[t]
-                constraints.append(ConstraintAt(polyline, kind, flip))  # type: ignore[arg-type]
-        return ShapeAt(
-            part_id=part.id, paths=paths, closed=closed, kind=part.kind, fill_rule=part.fill_rule,
-            fill=tuple(fill), stroke=part.stroke, material=material,  # type: ignore[arg-type]
-            depth=depth, opacity=opacity, constraints=constraints,
-        )
-
-
-_CACHE: dict[int, tuple[weakref.ref[Document], Interpolator]] = {}
+    def of(model: PreparedModel) -> _ModelTables:
+        by_part: list[list[int]] = [[] for _ in model.parts]
+        for t, track in enumerate(model.tracks):
+            by_part[track.part].append(t)
+        ax, ay, az = (np.ascontiguousarray(model.anchors[:, axis], dtype=np.float64) for axis in range(3))
+        order = model.drawn_order
+        parts = []
+        for tracks in by_part:
+            drawn = [model.tracks[t] for t in tracks if model.tracks[t].constraint is None]
+            constraints = tuple((t, model.tracks[t].start, model.tracks[t].start + model.tracks[t].count,
+                                 *model.constraint_info[t]) for t in tracks if model.tracks[t].constraint is not None)
+            parts.append(_PartTable(tuple((t.start, t.start + t.count) for t in drawn), tuple(t.closed for t in drawn),
+                                    constraints))
+        return _ModelTables(model, by_part, np.array([t.part for t in model.tracks], dtype=np.int64), (ax, ay, az),
+                            bool(np.array_equal(order, np.arange(len(order)))), parts)
 
 
 def interpolator_for(doc: Document) -> Interpolator:
-    """The cached Interpolator of ``doc`` (one per live document)."""
-    entry = _CACHE.get(id(doc))
-    if entry is not None and entry[0]() is doc:
-        return entry[1]
-    interpolator = Interpolator(doc, weak=True)
-    key = id(doc)
-    _CACHE[key] = (weakref.ref(doc, lambda _ref, key=key: _CACHE.pop(key, None)), interpolator)
+    """The Interpolator of ``doc``, kept with it (``Document.derived``) for as long as it lives."""
+    kept = doc.derived.values.get("interpolator")
+    if isinstance(kept, Interpolator) and kept.holds(doc):
+        return kept
+    interpolator = Interpolator(doc, weak=True)  # weak: the document holds its interpolator
+    if kept is not None:  # a shallow copy's, shared with the document it was copied from: its own now
+        doc.derived = DerivedCache()
+    doc.derived.values["interpolator"] = interpolator
     return interpolator
 
 
 def invalidate(doc: Document) -> None:
-    """Drop the cached preprocessing of ``doc`` (after editing its geometry in place)."""
-    entry = _CACHE.get(id(doc))
-    if entry is not None:
-        entry[1].invalidate()
+    """Drop the kept preprocessing of ``doc`` (after editing its geometry in place)."""
+    kept = doc.derived.values.get("interpolator")
+    if isinstance(kept, Interpolator):
+        kept.invalidate()
 
 
-def interpolate_view(doc: Document, pitch: float, yaw: float) -> ViewAt:
-    """Every visible part of ``doc`` at (pitch, yaw) degrees, back to front."""
-    return interpolator_for(doc).view_at(pitch, yaw)
+def interpolate_view(doc: Document, pitch: float, yaw: float, guesses: bool = False) -> ViewAt:
+    """Every visible part of ``doc`` at (pitch, yaw) degrees, back to front (``guesses``: see
+    ``Interpolator.view_at``)."""
+    return interpolator_for(doc).view_at(pitch, yaw, guesses)

@@ -9,6 +9,7 @@ an explicit ``Interpolator.invalidate()``.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,17 +17,22 @@ import numpy as np
 
 from s25d.model.anchors import is_pole, spans_depth
 from s25d.model.correspondence import PartData, Track, prepare_part
-from s25d.model.document import Document, Part
+from s25d.model.document import ConstraintKind, Document, Part
+from s25d.model.geometry import as_complex
 from s25d.model.view_weights import ViewWeights
 
-PartCache = dict[tuple[Any, ...], PartData]
+PROGRESS_EVERY = 25
+
+PartCache = dict[tuple[Any, ...], tuple[PartData, list[Any]]]
+"""Prepared parts by fingerprint, each with the objects whose ids the fingerprint holds: kept
+alive with it, so that no new object can take one of those ids and pass for the old one."""
 
 
 @dataclass
 class PoleTracks:
     """A pole view's closed tracks of all parts, for re-picking start points per call."""
 
-    dense: np.ndarray  # (sum M_i, 2) anchor-relative, unrotated
+    dense: np.ndarray  # (sum M_i, 2) about the anchor's projection (offset kept), unrotated
     dense_start: np.ndarray  # (k,) offsets into dense
     dense_count: np.ndarray  # (k,) M_i
     tables: np.ndarray  # (k, table size + 1)
@@ -61,17 +67,29 @@ class PreparedModel:
     track_holds: np.ndarray  # (n_tracks, V) views a track's weights run over
     point_track: np.ndarray  # (N,)
     point_part: np.ndarray  # (N,)
-    samples: np.ndarray  # (V, N, 2) anchor-relative aligned samples (pole views: closed tracks unset)
+    samples: np.ndarray  # (V, N, 2) aligned samples about the anchor's projection, each view's offset kept (pole views: closed tracks unset)
     complex_samples: np.ndarray  # (V, N) the same as x + iy (a view of ``samples``: a turn is one multiply)
     drawn_order: np.ndarray  # (N,) permutation giving each path its drawn direction back
     pole_tracks: dict[int, PoleTracks]
     spans_depth: bool
     scale: float
-    constraint_info: dict[int, tuple[str, bool]]  # track -> (kind, flip)
+    constraint_info: dict[int, tuple[ConstraintKind, bool]]  # track -> (kind, flip)
 
 
 def views_signature(doc: Document) -> tuple[Any, ...]:
     return tuple((kv.id, kv.pitch, kv.yaw) for kv in doc.key_views)
+
+
+def part_objects(part: Part) -> list[Any]:
+    """The objects ``part_signature`` takes by identity."""
+    objects: list[Any] = [part]
+    for pv in part.views.values():
+        objects.append(pv)
+        for path in pv.paths:
+            objects += (path, path.points)
+        for c in pv.constraints:
+            objects += (c, c.path.points)
+    return objects
 
 
 def part_signature(part: Part) -> tuple[Any, ...]:
@@ -91,8 +109,16 @@ def document_signature(doc: Document) -> tuple[Any, ...]:
     return views_signature(doc), tuple(part_signature(part) for part in doc.parts)
 
 
-def prepare(doc: Document, cache: PartCache | None = None) -> PreparedModel:
-    """Preprocess a document; ``cache`` (kept by the caller) saves unchanged parts' work."""
+class PreparationCancelled(Exception):
+    """``prepare``'s progress callback asked to stop."""
+
+
+def prepare(doc: Document, cache: PartCache | None = None,
+            progress: Callable[[int, int], bool] | None = None) -> PreparedModel:
+    """Preprocess a document; ``cache`` (kept by the caller) saves unchanged parts' work.
+
+    ``progress(done, total)`` is called every PROGRESS_EVERY parts; False stops with
+    PreparationCancelled (the cache is then left as it was)."""
     orientations = [(float(kv.pitch), float(kv.yaw)) for kv in doc.key_views]
     view_ids = [kv.id for kv in doc.key_views]
     views_key = views_signature(doc)
@@ -103,15 +129,20 @@ def prepare(doc: Document, cache: PartCache | None = None) -> PreparedModel:
         if part.hidden:
             continue
         key = (views_key, part_signature(part))
-        data = cache.get(key) if cache is not None else None
+        kept = cache.get(key) if cache is not None else None
+        data = kept[0] if kept is not None else None
         if data is None:
             if weights is None:
                 weights = ViewWeights(orientations)
             data = prepare_part(part, orientations, view_ids, weights)
+        if progress is not None and index % PROGRESS_EVERY == 0 and not progress(index, len(doc.parts)):
+            raise PreparationCancelled()
         if data is None:
             continue
-        fresh[key] = data
+        fresh[key] = (data, kept[1] if kept is not None else part_objects(part))
         prepared.append((index, part, data))
+    if progress is not None and not progress(len(doc.parts), len(doc.parts)):  # the events handled before the assembly
+        raise PreparationCancelled()
     if cache is not None:
         cache.clear()
         cache.update(fresh)
@@ -124,7 +155,7 @@ def _assemble(orientations: list[tuple[float, float]], prepared: list[tuple[int,
     tracks: list[Track] = []
     track_holds: list[np.ndarray] = []
     blocks: list[np.ndarray] = []
-    constraint_info: dict[int, tuple[str, bool]] = {}
+    constraint_info: dict[int, tuple[ConstraintKind, bool]] = {}
     pole_items: dict[int, list[tuple[int, Any]]] = {}
     cursor = 0
     for p, (_, _, data) in enumerate(prepared):
@@ -183,11 +214,6 @@ def _pole_tracks(items: list[tuple[int, Any]], tracks: list[Track]) -> PoleTrack
         doubled=as_complex(np.ascontiguousarray(np.vstack(doubled), dtype=np.float64)),
         doubled_base=doubled_starts[gather],
     )
-
-
-def as_complex(points: np.ndarray) -> np.ndarray:
-    """(..., N, 2) float64 points as (..., N) complex x + iy, sharing their memory."""
-    return np.ascontiguousarray(points, dtype=np.float64).view(np.complex128)[..., 0]
 
 
 def _drawn_order(tracks: list[Track]) -> np.ndarray:

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from s25d.model.document import RGBA, ConstraintKind, FillRule, PartKind, Stroke
+from s25d.model.document import RGBA, Clip, ConstraintKind, FillRule, NormalField, PartKind, Stroke
 
 
 @dataclass
@@ -29,7 +29,9 @@ class ShapeAt:
     ``paths`` are dense polylines (N_i, 2), float64; ``closed[i]`` says whether path i is
     closed (the last point is *not* repeated). Several paths form one shape with holes,
     filled by ``fill_rule``. ``depth`` is the rotated anchor's z' (larger is in front).
-    ``opacity`` in [0, 1] fades a part that exists only in some key views.
+    ``opacity`` in [0, 1] fades a part that exists only in some key views. ``guess``: the part
+    is not wholly drawn here and this is the blend of its drawn views (the editor's view only).
+    ``clip`` is the part's clip (the clip part is found among the view's shapes by its id).
     """
 
     part_id: str
@@ -43,6 +45,9 @@ class ShapeAt:
     depth: float = 0.0
     opacity: float = 1.0
     constraints: list[ConstraintAt] = field(default_factory=list)
+    guess: bool = False
+    clip: Clip | None = None
+    normal_field: NormalField = "paper"
 
     def bounds(self) -> tuple[float, float, float, float]:
         """(xmin, ymin, xmax, ymax) over all paths."""

@@ -75,9 +75,11 @@ class ViewWeights:
         # The maps as plain floats, per triangle (m00, m01, m10, m11, cx, cy, owners of a, b, c):
         # a query is a few dozen float operations, where numpy calls on arrays this small cost
         # more (and far more when a frame finds numpy's code out of the cache).
-        self._rows = [
-            (*(float(v) for v in inverse.ravel()), float(origin[0]), float(origin[1]), *(int(o) for o in owners))
-            for inverse, origin, owners in zip(inverses, origins, self._owners[self._simplices])
+        # Per triangle: its inverse barycentric matrix (4 floats), its origin (2) and its three key views.
+        self._rows: list[tuple[float, float, float, float, float, float, int, int, int]] = [
+            (float(m[0, 0]), float(m[0, 1]), float(m[1, 0]), float(m[1, 1]), float(origin[0]), float(origin[1]),
+             int(owners[0]), int(owners[1]), int(owners[2]))
+            for m, origin, owners in zip(inverses, origins, self._owners[self._simplices])
         ]
         self._last = 0  # the triangle of the last query: an orbit usually stays in it
         hull = self._delaunay.convex_hull
@@ -130,7 +132,7 @@ class ViewWeights:
             weights[self._single] = 1.0
             return weights
         yaw = wrap_yaw(float(yaw))
-        pitch = min(max(float(pitch), -90.0), 90.0)  # np.clip of a float costs ~10 us, more after glFinish
+        pitch = min(max(float(pitch), -90.0), 90.0)  # plain floats: np.clip on one value is many times slower
         if self._ring is not None:
             return self._ring_weights(yaw, weights)
         found = self._triangle(yaw, pitch)
