@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from s25d.effects import EffectSpec
 from s25d.plugin_host import hookimpl
-
 from s25d_effects import (
     animated,
     cartoon,

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_text
-
 from s25d_effects._common import PACKAGE
 
 
@@ -24,7 +23,8 @@ def effect() -> EffectSpec:
         ],
         sphere_glsl=read_package_text(PACKAGE, "animated.glsl"),
         surface_glsl=read_package_text(PACKAGE, "animated_surface.glsl"),
-        glsl_labels={"sphere": "animated.glsl", "surface": "animated_surface.glsl"},
+        albedo=read_package_text(PACKAGE, "animated_albedo.glsl"),
+        glsl_labels={"sphere": "animated.glsl", "surface": "animated_surface.glsl", "albedo": "animated_albedo.glsl"},
         presets=[
             Preset("s25d.animated.lava", "Lava", {}),
             Preset("s25d.animated.candy", "Candy stripes", {

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_text
-
 from s25d_effects._common import PACKAGE, rim_params
 
 
@@ -25,7 +24,8 @@ def effect() -> EffectSpec:
         ],
         sphere_glsl=read_package_text(PACKAGE, "cartoon.glsl"),
         surface_glsl=read_package_text(PACKAGE, "cartoon_surface.glsl"),
-        glsl_labels={"sphere": "cartoon.glsl", "surface": "cartoon_surface.glsl"},
+        albedo=read_package_text(PACKAGE, "cartoon_albedo.glsl"),
+        glsl_labels={"sphere": "cartoon.glsl", "surface": "cartoon_surface.glsl", "albedo": "cartoon_albedo.glsl"},
         presets=[
             Preset("s25d.cartoon.orange", "Orange cel", {}),
             Preset("s25d.cartoon.inked", "Inked two-tone", {

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_file, read_package_text
-
 from s25d_effects._common import PACKAGE
 
 
@@ -14,7 +13,8 @@ def effect() -> EffectSpec:
         description="Chrome-like reflections of an environment image; the reflection slides as the model turns.",
         parameters=[
             Param("image", "texture", "", "Environment", "The environment image (an asset of the document); empty for the built-in sky."),
-            Param("mapping", "enum", "equirectangular", "Mapping", "How the image wraps around: a 2:1 longitude/latitude panorama, or a sphere map (a photo of a mirror ball).",
+            Param("mapping", "enum", "equirectangular", "Mapping",
+                  "How the image wraps around: a 2:1 longitude/latitude panorama, or a sphere map (a photo of a mirror ball).",
                   choices=("equirectangular", "sphere map")),
             Param("color", "color", (0.5, 0.5, 0.55, 1.0), "Base colour", "Diffuse colour under the reflection."),
             Param("tint", "color", (1.0, 1.0, 1.0, 1.0), "Tint", "Colour the reflection is multiplied by (gold, copper...)."),
@@ -22,6 +22,7 @@ def effect() -> EffectSpec:
             Param("fresnel", "bool", True, "Fresnel", "Stronger reflections at grazing angles, as real surfaces have."),
             Param("highlight", "float", 0.0, "Highlights", "Sharp highlights of the scene's lights on top (wet or glossy skins); 0: none.", 0.0, 1.0, 0.01),
         ],
+        albedo="color",
         sphere_glsl=read_package_text(PACKAGE, "envmap.glsl"),
         glsl_labels={"sphere": "envmap.glsl"},
         textures={"image": read_package_file(PACKAGE, "textures/environment.png")},

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_text
-
 from s25d_effects._common import PACKAGE
 
 
@@ -23,6 +22,7 @@ def effect() -> EffectSpec:
             Param("highlight", "bool", True, "Highlight", "A white highlight."),
             Param("edges", "bool", False, "Dark edges", "Darken toward the silhouette, as in technical illustration."),
         ],
+        albedo="color",
         sphere_glsl=read_package_text(PACKAGE, "gooch.glsl"),
         glsl_labels={"sphere": "gooch.glsl"},
         presets=[

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_text
-
 from s25d_effects._common import PACKAGE
 
 
@@ -29,6 +28,7 @@ def effect() -> EffectSpec:
             Param("width", "float", 3.0, "Line width", "Thickest line, pixels.", 0.0, 12.0, 0.1),
             Param("cross_hatch", "bool", True, "Cross-hatching", "Add crossing layers in the darkest tones."),
         ],
+        albedo="paper",
         sphere_glsl=read_package_text(PACKAGE, "hatching_tone.glsl"),
         surface_glsl=read_package_text(PACKAGE, "hatch_object_surface.glsl"),
         glsl_labels={"sphere": "hatching_tone.glsl", "surface": "hatch_object_surface.glsl"},

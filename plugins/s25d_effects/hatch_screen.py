@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_file, read_package_text
-
 from s25d_effects._common import PACKAGE
 from s25d_effects.hatch_object import hatching_params
 
@@ -19,6 +18,7 @@ def effect() -> EffectSpec:
                   "Square tiles side by side, lightest on the left, each holding the strokes of the lighter ones; empty for the built-in map."),
             Param("tile_px", "float", 96.0, "Tile size", "Size of one tile on screen, pixels.", 8.0, 1024.0, 1.0),
         ],
+        albedo="paper",
         sphere_glsl=read_package_text(PACKAGE, "hatching_tone.glsl"),
         surface_glsl=read_package_text(PACKAGE, "hatch_screen_surface.glsl"),
         glsl_labels={"sphere": "hatching_tone.glsl", "surface": "hatch_screen_surface.glsl"},

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_file, read_package_text
-
 from s25d_effects._common import PACKAGE, rim_params
 
 
@@ -18,7 +17,8 @@ def effect() -> EffectSpec:
             *rim_params(),
         ],
         sphere_glsl=read_package_text(PACKAGE, "matcap.glsl"),
-        glsl_labels={"sphere": "matcap.glsl"},
+        albedo=read_package_text(PACKAGE, "matcap_albedo.glsl"),
+        glsl_labels={"sphere": "matcap.glsl", "albedo": "matcap_albedo.glsl"},
         textures={"image": read_package_file(PACKAGE, "textures/matcap_clay.png")},
         presets=[
             Preset("s25d.matcap.clay", "Clay", {}),

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_text
-
 from s25d_effects._common import PACKAGE, rim_params
 
 
@@ -20,6 +19,7 @@ def effect() -> EffectSpec:
             Param("shininess", "float", 32.0, "Shininess", "Specular exponent: larger gives smaller, sharper highlights.", 1.0, 256.0, 1.0),
             *rim_params(),
         ],
+        albedo="color",
         sphere_glsl=read_package_text(PACKAGE, "phong.glsl"),
         glsl_labels={"sphere": "phong.glsl"},
         presets=[

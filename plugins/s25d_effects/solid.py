@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from s25d.effects import EffectSpec, Param, Preset, read_package_text
-
 from s25d_effects._common import PACKAGE
 
 
@@ -17,6 +16,7 @@ def effect() -> EffectSpec:
             Param("color", "color", (0.85, 0.85, 0.85, 1.0), "Colour",
                   "The flat colour. A material that does not set it draws each part in its own fill colour."),
         ],
+        albedo="color",
         sphere_glsl=read_package_text(PACKAGE, "solid.glsl"),
         glsl_labels={"sphere": "solid.glsl"},
         presets=[

@@ -4,6 +4,7 @@
 #include "lib/window.glsl"
 #include "lib/normal_field.glsl"
 #include "lib/shape_point.glsl"
+#include "lib/shadow.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 48) out;
@@ -11,6 +12,7 @@ layout(triangle_strip, max_vertices = 48) out;
 const int S25D_MAX_STRANDS = 16;
 
 layout(binding = 2) uniform sampler2D s25d_sphere;
+layout(binding = 15) uniform sampler2D s25d_shadow_sphere;  // s25d.render.gl.shadow_pass.SHADOW_SPHERE_UNIT
 uniform float s25d_strand_width_px;  // strand root width in target pixels
 uniform int s25d_fill_rule;  // 0 nonzero, 1 even-odd
 
@@ -34,6 +36,7 @@ struct S25DGrid {
 };
 
 int s25d_strands_emitted = 0;
+float s25d_strand_shade = 1.0;  // the triangle's light left by cast shadows (lib/shadow.glsl), 1 unshadowed
 
 vec2 s25d_px_from_view(vec2 view_pos)
 {
@@ -52,6 +55,8 @@ void s25d_emit_strand(vec2 root_view_pos, vec3 direction, float length_units, ve
     float len = length(axis);
     vec2 side = len > 1e-4 ? vec2(-axis.y, axis.x) / len : vec2(1.0, 0.0);
     vec2 half_width = side * (0.5 * s25d_strand_width_px);
+    root_color.rgb *= s25d_strand_shade;
+    tip_color.rgb *= s25d_strand_shade;
     g_color = vec4(root_color.rgb * root_color.a, root_color.a);
     gl_Position = s25d_clip_from_px(root - half_width);
     EmitVertex();
@@ -61,6 +66,11 @@ void s25d_emit_strand(vec2 root_view_pos, vec3 direction, float length_units, ve
     gl_Position = s25d_clip_from_px(tip);
     EmitVertex();
     EndPrimitive();
+}
+
+float s25d_luminance_of(vec3 rgb)
+{
+    return dot(rgb, vec3(0.2126, 0.7152, 0.0722));
 }
 
 //@s25d:effect
@@ -90,5 +100,14 @@ void main()
     // This part's own triangle number, from 0 however it was batched (parts.glsl, record texel 3).
     g.primitive_id = gl_PrimitiveIDIn - int(s25d_part_texel(part, 3).y);
     g.time = s25d_time;
+    // Strands in a cast shadow keep the share of their light that the proxy spheres keep there.
+    vec2 centre_px = (te_px[0] + te_px[1] + te_px[2]) / 3.0;
+    vec3 centre_n = s25d_complete_normal((te_nxy[0] + te_nxy[1] + te_nxy[2]) / 3.0);
+    float shadow = s25d_shadow_term(centre_px);
+    if (shadow > 0.0) {
+        float lit = s25d_luminance_of(texture(s25d_sphere, centre_n.xy * 0.5 + 0.5).rgb);
+        float dark = s25d_luminance_of(texture(s25d_shadow_sphere, centre_n.xy * 0.5 + 0.5).rgb);
+        s25d_strand_shade = mix(1.0, clamp(dark / max(lit, 1e-3), 0.0, 1.0), shadow);
+    }
     effect_geometry(g);
 }

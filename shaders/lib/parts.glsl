@@ -4,8 +4,11 @@
 //   [1] bounding rectangle in window pixels (x0, y0, x1, y1)
 //   [2] opacity, depth (model units), half extent (model units), grid cell size (pixels)
 //   [3] fill rule (0 nonzero, 1 even-odd), grid triangles the earlier parts of its batch
-//       capture (a geometry pass numbers the part's own from 0), 0, 0
-// A segment is two texels (a.xy, b.xy) (mu_a.xy, mu_b.xy); a constraint point one (p.xy, mu.xy).
+//       capture (a geometry pass numbers the part's own from 0), first radius texel,
+//       normal field (0 the paper's, 1 shape-aware)
+// A segment is two texels (a.xy, b.xy) (mu_a.xy, mu_b.xy); a constraint point one (p.xy, mu.xy);
+// a shape-aware part's segment k also has the medial-ball radii of its ends at texel
+// first radius + k: (R_a, R_b, 0, 0).
 layout(binding = 1) uniform samplerBuffer s25d_samples;
 
 vec4 s25d_part_texel(int part, int row)

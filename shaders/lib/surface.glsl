@@ -7,4 +7,6 @@ struct S25DSurface {
     vec3 model_pos;  // approximate object-space position (turns with the model)
     float time;
     float contour_px;  // distance to the shape's contour in final image pixels, positive inside
+    float shadow;      // cast and self shadow: 0 in full light, 1 in full shadow (lib/shadow.glsl)
+    vec4 shadowed;     // the proxy sphere's colour with the shadow-casting lights left out
 };

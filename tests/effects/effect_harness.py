@@ -14,7 +14,9 @@ from typing import Any
 import numpy as np
 from PIL import Image
 
-from s25d.render.gl import platform as _platform  # noqa: F401
+from s25d.render.gl import platform as _platform  # noqa: F401  (EGL before OpenGL.GL)
+
+# isort: split
 from OpenGL import GL
 
 from s25d.effects.params import uniform_value

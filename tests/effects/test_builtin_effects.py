@@ -56,10 +56,10 @@ def test_glsl_that_fails_to_compile_disables_the_plugin_naming_file_and_line(gl)
                                sphere_glsl="// a comment\nvec4 effect_sphere(vec3 n, vec3 v) {\n"
                                            "    return vec4(n * p_gian, 1.0);\n}\n")]
 
-    registry = load_effects(disable="third-party", glsl_check=compile_effect, plugins=[("acme-broken", Broken())])
+    registry = load_effects(disable="third-party", glsl_check=compile_effect, plugins=[("acme", Broken())])
     assert registry.get("acme.broken") is None and registry.get("s25d.phong") is not None
     [line] = registry.report
-    assert line.startswith("plugin 'acme-broken': effect 'acme.broken' disabled: acme.broken: broken.glsl:3: ")
+    assert line.startswith("plugin 'acme': effect 'acme.broken' disabled: acme.broken: broken.glsl:3: ")
     assert ":3: " in line and "p_gian" in line, "the plugin, the line and the fault"
 
 
@@ -184,8 +184,9 @@ def test_object_space_hatching_turns_with_the_model_screen_space_does_not(gl, ef
 
 def test_matcap_shows_the_lit_sphere_image(gl, effects):
     spec = effects.get("s25d.matcap")
-    from PIL import Image
     import io
+
+    from PIL import Image
 
     texture = np.asarray(Image.open(io.BytesIO(spec.default_texture("image"))).convert("RGB")).astype(float)
     image = draw_effect(spec).astype(float)

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
 
@@ -36,6 +35,32 @@ def test_presets_cover_every_installed_effect(library, registry):
     entry = library.get("preset.s25d.phong.glossy_blue")
     assert entry.builtin and entry.params["rim"] is True and entry.params["shininess"] == 90.0
     assert entry.params["ambient"] == 0.2, "preset values not given come from the defaults"
+
+
+def test_a_preset_sets_its_fallback_colour(tmp_path):
+    from s25d.effects import EffectSpec, Param, Preset
+    from s25d.plugin_host import hookimpl
+
+    class Plugin:
+        @hookimpl
+        def s25d_register_effects(self):
+            sphere = "vec4 effect_sphere(vec3 n, vec3 v) { return p_ink; }"
+            return [EffectSpec(id="acme.ink", name="Ink", version="1.0.0", sphere_glsl=sphere,
+                               parameters=[Param("ink", "color", (0.1, 0.2, 0.9, 1.0))],
+                               presets=[Preset("acme.ink.red", "Red", {"ink": (1.0, 0.0, 0.0, 1.0)}),
+                                        Preset("acme.ink.paper", "Paper", fallback=(0.9, 0.85, 0.7))]),
+                    EffectSpec(id="acme.bad", name="Bad", version="1.0.0", sphere_glsl=sphere,
+                               parameters=[Param("ink", "color", (0.1, 0.2, 0.9, 1.0))],
+                               presets=[Preset("acme.bad.x", "X", fallback=(2.0, 0.0, 0.0))])]
+
+    registry = load_effects(disable="all", plugins=[("acme", Plugin())])
+    [line] = registry.report
+    assert line.startswith("plugin 'acme': effect 'acme.bad' disabled: presets.acme.bad.x.fallback: "
+                           "[2.0, 0.0, 0.0, 1.0] has channels outside [0, 1] (test_library.py:")
+    library = MaterialLibrary(registry, tmp_path)
+    assert library.get("preset.acme.ink.paper").fallback == (0.9, 0.85, 0.7, 1.0), "the preset's own fallback"
+    assert library.get("preset.acme.ink.red").fallback == (1.0, 0.0, 0.0, 1.0), "else its first colour parameter"
+    assert library.get("preset.acme.ink.red").to_material("m").fallback == (1.0, 0.0, 0.0, 1.0)
 
 
 def test_save_as_new_writes_one_json_file(library):

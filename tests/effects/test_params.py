@@ -34,7 +34,7 @@ def test_a_valid_spec_has_no_problems():
 
 
 @pytest.mark.parametrize("changes, problem", [
-    ({"id": "NoVendor"}, "id 'NoVendor' is not 'vendor.name'"),
+    ({"id": "NoVendor"}, "id 'NoVendor' is not 'namespace.name'"),
     ({"version": "1.0"}, "version '1.0' is not SemVer"),
     ({"api_version": 2}, "api_version 2 is not supported"),
     ({"name": " "}, "name is empty"),

@@ -18,9 +18,9 @@ import numpy as np
 import pytest
 
 from effect_harness import draw_effect
-from s25d.render.shaded_pass import renderer_glsl_check
 from s25d.io.archive import load_document
 from s25d.plugin_host.manager import load_effects
+from s25d.render.gl.shaded_pass import renderer_glsl_check
 from s25d.render.renderer import render_image
 from s25d.resources import sample
 
@@ -46,15 +46,15 @@ def installed(tmp_path_factory):
 
 @pytest.mark.gl
 def test_posterize_installs_loads_and_renders(gl, installed):
-    assert load_effects(disable="third-party").get("acme.posterize") is None, "tests never autoload it"
+    assert load_effects(disable="third-party").get("s25d-posterize.posterize") is None, "tests never autoload it"
     registry = load_effects(disable="", glsl_check=renderer_glsl_check)
-    spec = registry.get("acme.posterize")
+    spec = registry.get("s25d-posterize.posterize")
     assert spec is not None and registry.report == []
     assert spec.package == "s25d-posterize" and spec.source_label == "posterize"
     image = draw_effect(spec, {"levels": 3, "color": (1.0, 0.0, 0.0, 1.0)})
     red = np.unique(image[image[..., 3] == 255][:, 0])
     assert set(red.tolist()) <= {0, 127, 128, 255} and len(red) >= 2, "three flat levels per channel"
-    bunny = render_image(load_document(sample("bunny.s25d")), 0.0, 20.0, 160, 200, effect="acme.posterize",
+    bunny = render_image(load_document(sample("bunny.s25d")), 0.0, 20.0, 160, 200, effect="s25d-posterize.posterize",
                          effects=registry, samples=1)
     inside = bunny[..., 3] == 255
     levels = np.array([0, 85, 170, 255])
@@ -68,8 +68,24 @@ def test_s25d_effects_lists_the_installed_plugin(installed):
                             text=True, timeout=60, env=env_allowed)
     assert result.returncode == 0, result.stderr
     listed = {item["id"]: item for item in json.loads(result.stdout)}
-    assert listed["acme.posterize"]["package"] == "s25d-posterize"
-    assert [p["name"] for p in listed["acme.posterize"]["parameters"]] == ["color", "levels", "shininess"]
+    assert listed["s25d-posterize.posterize"]["package"] == "s25d-posterize"
+    assert [p["name"] for p in listed["s25d-posterize.posterize"]["parameters"]] == ["color", "levels", "shininess"]
     hidden = subprocess.run([sys.executable, "-m", "s25d.cli.main", "--no-plugins", "effects", "--json"],
                             capture_output=True, text=True, timeout=60, env=env_allowed)
-    assert "acme.posterize" not in {item["id"] for item in json.loads(hidden.stdout)}
+    assert "s25d-posterize.posterize" not in {item["id"] for item in json.loads(hidden.stdout)}
+
+
+@pytest.mark.gl
+def test_the_testing_snippet_of_plugins_md_runs_as_written(gl, installed):
+    doc = (Path(__file__).parent.parent.parent / "docs" / "PLUGINS.md").read_text(encoding="utf-8")
+    section = doc[doc.index("## Testing a plugin"):]
+    snippet = section[section.index("```python\n") + len("```python\n"):section.index("```\n", section.index("```python"))]
+    assert "check_effect(spec) is None" in snippet and "headless_context()" in snippet
+    exec(compile(snippet, "PLUGINS.md", "exec"), {})
+
+
+def test_effects_check_passes_the_installed_example(installed):
+    result = subprocess.run([sys.executable, "-m", "s25d.cli.main", "effects", "--check", "s25d-posterize.posterize"],
+                            capture_output=True, text=True, timeout=120, env={**os.environ, "S25D_DISABLE_PLUGINS": ""})
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines() == ["s25d-posterize.posterize 1.0.0: ok"]

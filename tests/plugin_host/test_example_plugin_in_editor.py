@@ -48,17 +48,17 @@ def test_the_plugin_preset_shades_a_part_in_the_editor(installed, qtbot, tmp_pat
     window.show()
     qtbot.waitExposed(window)
     assert window.open_path(str(ROOT / "samples" / "bunny.s25d"))
-    assert window.effects.get("acme.posterize") is not None and window.effects.report == []
+    assert window.effects.get("s25d-posterize.posterize") is not None and window.effects.report == []
     window.show_material_library()
     library = window.material_window
     rows = [library.list.item(i) for i in range(library.list.count())]
     pop_art = next(item for item in rows if item.text() == "Pop art")
-    assert pop_art.toolTip() == "acme.posterize"
+    assert pop_art.toolTip() == "s25d-posterize.posterize"
     window.editor.select(["body"])
     library.list.setCurrentItem(pop_art)
     assert library.assign_to_selection()
     body = window.editor.doc.part("body")
-    assert window.editor.doc.materials[body.material].effect == "acme.posterize"
+    assert window.editor.doc.materials[body.material].effect == "s25d-posterize.posterize"
     drawn = window.viewport.frames_drawn
     qtbot.waitUntil(lambda: window.viewport.frames_drawn > drawn, timeout=10000)
     assigned = body.material

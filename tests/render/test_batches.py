@@ -1,17 +1,13 @@
-"""Consecutive parts drawn as one batch (render/batches.py) give the very same picture as part by
+"""Consecutive parts drawn as one batch (render/cpu/batches.py) give the very same picture as part by
 part, with fewer draw calls, and parts that could overlap are never batched."""
 from __future__ import annotations
-
-import copy
 
 import numpy as np
 import pytest
 
 from s25d.bench import scenarios
-from s25d.model.document import Material
 from s25d.model.interpolate import interpolate_view
-from s25d.render.batches import APART_PX, group_parts
-from s25d.render.frame import build_frame
+from s25d.render.cpu.batches import APART_PX
 from s25d.render.renderer import Renderer, fit_camera, render_view_image
 
 pytestmark = pytest.mark.gl
@@ -58,10 +54,8 @@ def test_only_parts_whose_rectangles_are_apart_share_a_batch(gl, bunny, effects)
     try:
         for pitch, yaw in ORIENTATIONS:
             view = interpolate_view(doc, pitch, yaw)
-            camera = renderer.scene_camera(fit_camera(view, 640, 800))
-            plans, shadings = renderer.plan(doc, view, "color")
-            frame = build_frame(view, camera, plans, renderer.grid, renderer.segment_px)
-            batches = group_parts(frame.parts, shadings)
+            plan = renderer.plan(renderer.scene(doc, view), fit_camera(view, 640, 800))
+            frame, batches = plan.frame, plan.batches
             assert [p for b in batches for p in b.parts] == frame.parts, "drawing order kept"
             assert len(batches) < len(frame.parts)
             for batch in batches:
@@ -79,7 +73,7 @@ def test_fur_batches_only_parts_apart_by_its_strand_length_and_draws_the_same_st
     """Fur's strands reach past their part by at most the declared ``geometry_reach`` (the
     strand length): parts that much farther apart share a batch, and every strand is where it
     is when each part is drawn alone (each part's triangles are numbered from 0 either way)."""
-    from s25d.render.batches import geometry_margin
+    from s25d.render.cpu.batches import geometry_margin
     from s25d.render.renderer import STRAND_WIDTH_PX
 
     spec = effects.get("s25d.fur")
@@ -90,12 +84,11 @@ def test_fur_batches_only_parts_apart_by_its_strand_length_and_draws_the_same_st
         joined = 0
         for pitch, yaw in ORIENTATIONS:
             view = interpolate_view(doc, pitch, yaw)
-            camera = renderer.scene_camera(fit_camera(view, 320, 400))
-            plans, shadings = renderer.plan(doc, view, "color")
-            frame = build_frame(view, camera, plans, renderer.grid, renderer.segment_px)
-            reach = geometry_margin(shadings[frame.parts[0].view_index], camera.scale, 2.0 * STRAND_WIDTH_PX)
+            plan = renderer.plan(renderer.scene(doc, view), fit_camera(view, 320, 400))
+            camera = plan.camera
+            reach = geometry_margin(plan.batches[0].shading, camera.scale, 2.0 * STRAND_WIDTH_PX)
             assert reach == pytest.approx(6.0 * camera.scale + 2.4)  # the default length, 6 model units
-            for batch in group_parts(frame.parts, shadings, reach_scale=camera.scale, reach_extra=2.0 * STRAND_WIDTH_PX):
+            for batch in plan.batches:
                 joined += len(batch.parts) - 1
                 for i, a in enumerate(batch.parts):
                     for b in batch.parts[i + 1:]:
@@ -120,11 +113,8 @@ def test_a_geometry_effect_without_a_declared_reach_is_drawn_part_by_part(gl, bu
     renderer = Renderer([spec], samples=1)
     try:
         view = interpolate_view(doc, 10.0, 30.0)
-        camera = renderer.scene_camera(fit_camera(view, 320, 400))
-        plans, shadings = renderer.plan(doc, view, "color")
-        frame = build_frame(view, camera, plans, renderer.grid, renderer.segment_px)
-        batches = group_parts(frame.parts, shadings, reach_scale=camera.scale, reach_extra=2.4)
-        assert all(len(batch.parts) == 1 for batch in batches)
+        plan = renderer.plan(renderer.scene(doc, view), fit_camera(view, 320, 400))
+        assert len(plan.batches) == len(plan.frame.parts), "every part a batch of its own"
     finally:
         renderer.release()
 
@@ -133,7 +123,7 @@ def test_the_gpu_draws_exactly_the_grid_triangles_the_cpu_counts(gl, bunny, effe
     """The control shader takes each patch's tessellation levels from the patch buffer, so the
     triangles the CPU counts (the capture's size, a geometry pass's numbering, llvmpipe's
     evaluation-vertex budget) are the ones drawn, at every size and orientation."""
-    from s25d.render.grid_capture import capture_grid
+    from s25d.render.gl.grid_capture import capture_grid
 
     doc = scenarios.with_effect_everywhere(bunny, effects.get("s25d.phong"))
     renderer = Renderer(effects, samples=1)
@@ -142,8 +132,44 @@ def test_the_gpu_draws_exactly_the_grid_triangles_the_cpu_counts(gl, bunny, effe
             view = interpolate_view(doc, pitch, yaw)
             camera = fit_camera(view, *size)
             grids = capture_grid(renderer, doc, view, camera)
-            plans, _ = renderer.plan(doc, view, "normals")
-            frame = build_frame(view, renderer.scene_camera(camera), plans, renderer.grid, renderer.segment_px)
+            frame = renderer.plan(renderer.scene(doc, view), camera, mode="normals").frame
             assert [len(grid.positions) for grid in grids] == [3 * t for t in frame.shaded.triangles]
     finally:
+        renderer.release()
+
+
+def test_the_plan_is_complete_when_made_and_drawing_it_changes_nothing(gl, bunny, effects):
+    """A FramePlan holds the triangle numbering of a batched geometry effect when it is made
+    (not written into the frame after batching), and the GL stage draws it without changing it."""
+    from s25d.render.cpu.grid import RECORD_TEXELS
+    from s25d.render.gl.readback import Readback
+
+    doc = scenarios.with_effect_everywhere(bunny, effects.get("s25d.fur"))
+    renderer = Renderer(effects, samples=1)
+    view = interpolate_view(doc, *ORIENTATIONS[1])
+    camera = fit_camera(view, 320, 400)
+    readback = Readback(camera.width, camera.height)
+    try:
+        plan = renderer.plan(renderer.scene(doc, view), camera, time=0.5)
+        joined = [batch for batch in plan.batches if len(batch.parts) > 1]
+        assert joined, "some fur parts share a batch"
+        shaded = plan.frame.shaded
+        for batch in joined:
+            base = 0
+            for part in batch.parts:
+                assert shaded.texels[part.shaded_index * RECORD_TEXELS + 3, 1] == base
+                base += shaded.triangles[part.shaded_index]
+        arrays = [plan.frame.fan_vertices, plan.frame.cover_vertices, plan.frame.fringe_vertices, shaded.texels,
+                  shaded.patches, plan.host_block]
+        kept = [array.copy() for array in arrays]
+        first = None
+        for _ in range(2):
+            renderer.draw(plan, readback.framebuffer)
+            image = readback.read()
+            first = image if first is None else first
+            assert np.array_equal(image, first), "the same plan draws the same picture"
+        assert all(np.array_equal(a, b) for a, b in zip(arrays, kept)), "drawing changed the plan"
+        assert np.array_equal(first, render_view_image(doc, view, camera, time=0.5, renderer=renderer))
+    finally:
+        readback.release()
         renderer.release()

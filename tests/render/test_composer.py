@@ -85,8 +85,8 @@ def test_a_snippet_may_not_write_version():
 
 @pytest.mark.gl
 def test_compile_errors_name_the_plugin_file_and_line(gl):
-    from s25d.render.shaded_pass import ShadedPass
-    from s25d.render.programs import ProgramCache
+    from s25d.render.gl.programs import ProgramCache
+    from s25d.render.gl.shaded_pass import ShadedPass
 
     broken = spec(sphere_glsl="vec4 effect_sphere(vec3 n, vec3 v) {\n    float x = 1.0;\n    return undefined_thing;\n}\n")
     programs = ProgramCache()
@@ -104,7 +104,7 @@ def test_compile_errors_name_the_plugin_file_and_line(gl):
 
 @pytest.mark.gl
 def test_core_shader_errors_name_the_shader_file(gl):
-    from s25d.render.programs import build_program
+    from s25d.render.gl.programs import build_program
 
     files = {"core/bad.frag": '#include "lib/host.glsl"\nout vec4 o;\nvoid main() { o = vec4(nope); }\n'}
 

@@ -7,9 +7,9 @@ import pytest
 
 from render_shapes import circle, rect, shape
 from s25d.model.view import ConstraintAt
-from s25d.render import contour
-from s25d.render.camera import Camera
-from s25d.render.polyline import decimate_for_screen, resample
+from s25d.render.cpu import contour
+from s25d.render.cpu.camera import Camera
+from s25d.render.cpu.polyline import decimate_for_screen, resample
 
 CAM = Camera((0.0, 0.0), 1.0, 400, 400)
 CENTRE = np.array([200.0, 200.0])
@@ -112,8 +112,8 @@ def test_fill_fringe_strip_is_the_edge_quads_and_nothing_between_rings():
     """The fill fringe is one triangle strip over all rings: its triangles cover exactly the
     quads (inner_i, outer_i, outer_j, inner_j) of every ring edge, and the joins between rings
     add no area (a triangle bridging two rings would smear colour across a hole)."""
-    from s25d.render.fringe import FLOATS, fill_fringes, fringe_strip_lengths, miter_normals
-    from s25d.render.polyline import Rings
+    from s25d.render.cpu.fringe import FLOATS, fill_fringes, fringe_strip_lengths, miter_normals
+    from s25d.render.cpu.polyline import Rings
 
     outer = circle(0, 0, 120, 40)
     hole = circle(10, -5, 40, 17, clockwise=True)

@@ -10,8 +10,8 @@ from s25d.io.archive import load_document
 from s25d.model.interpolate import interpolate_view
 from s25d.plugin_host.manager import load_effects
 from s25d.render.gl.objects import Framebuffer, Renderbuffer
+from s25d.render.gl.targets import stencil_bits
 from s25d.render.renderer import Renderer, fit_camera
-from s25d.render.targets import stencil_bits
 from s25d.resources import sample
 
 pytestmark = pytest.mark.gl

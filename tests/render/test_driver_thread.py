@@ -26,16 +26,28 @@ def test_the_driver_thread_is_asked_for_unless_the_environment_says(monkeypatch)
     assert platform.driver_thread_asked() is False, "Mesa takes only true or false"
 
 
+_THREAD_CHECK = (
+    "from s25d.render.context import headless_context; from s25d.render.gl import platform; "
+    "c = headless_context(); c.make_current(); from OpenGL import GL; "
+    "assert b'Mesa' in GL.glGetString(GL.GL_VERSION), 'these tests expect Mesa (llvmpipe)'; "
+    "[GL.glGetIntegerv(GL.GL_MAX_TEXTURE_SIZE) for _ in range(50)]; "
+    "print(platform.driver_thread_running())"
+)
+
+
 @pytest.mark.gl
-def test_a_mesa_context_runs_the_driver_thread_it_was_asked_for(gl):
-    from OpenGL import GL
+@pytest.mark.parametrize("asked", ["true", "false"])
+def test_a_mesa_context_runs_the_driver_thread_it_was_asked_for(asked):
+    # In a process of its own with error checking off, as users run it: PyOpenGL's per-call
+    # error checking (S25D_GL_DEBUG=1, on in tests) synchronises with the driver after every
+    # call, and Mesa then stops its thread.
+    env = dict(os.environ, mesa_glthread=asked, S25D_GL_DEBUG="0")
+    done = subprocess.run([sys.executable, "-c", _THREAD_CHECK], env=env, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == ("True" if asked == "true" else "False")
 
-    if b"Mesa" not in GL.glGetString(GL.GL_VERSION):
-        pytest.fail("these tests expect Mesa (llvmpipe): the driver thread is Mesa's")
-    assert platform.driver_thread_running() is platform.driver_thread_asked()
 
-
-def _render(tmp_path, name: str, glthread: str) -> np.ndarray:  # noqa: ANN001
+def _render(tmp_path, name: str, glthread: str) -> np.ndarray:
     out = tmp_path / f"{name}.png"
     env = dict(os.environ, mesa_glthread=glthread, S25D_GL_DEBUG="0")
     code = ("import sys; from s25d.cli.main import main; sys.exit(main(sys.argv[1:]))")

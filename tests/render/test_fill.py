@@ -6,7 +6,7 @@ import pytest
 from OpenGL import GL
 
 from render_shapes import circle, document, rect, shape, view
-from s25d.render.camera import Camera, fit_camera
+from s25d.render.cpu.camera import Camera, fit_camera
 from s25d.render.renderer import Renderer, render_view_image
 
 pytestmark = pytest.mark.gl
@@ -136,7 +136,7 @@ def test_fit_camera_frames_the_view_with_a_margin():
 
 
 def test_render_into_a_multisampled_framebuffer_as_qt_may_give(gl):
-    from s25d.render.targets import MultisampleTarget, blit_into, RenderTarget
+    from s25d.render.gl.targets import MultisampleTarget, RenderTarget, blit_into
 
     renderer = Renderer([])
     widget_fbo = MultisampleTarget(CAM.width, CAM.height, 4)

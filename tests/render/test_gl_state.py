@@ -8,7 +8,7 @@ from OpenGL import GL
 
 from render_shapes import circle, document, rect, shape, view
 from s25d.model.document import Material, Stroke
-from s25d.render.camera import Camera
+from s25d.render.cpu.camera import Camera
 from s25d.render.renderer import Renderer
 
 pytestmark = pytest.mark.gl

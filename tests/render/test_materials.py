@@ -6,7 +6,7 @@ import numpy as np
 from s25d.effects.spec import EffectSpec, Param
 from s25d.model.document import Document, Material
 from s25d.model.view import ShapeAt
-from s25d.render.materials import MaterialResolver
+from s25d.render.cpu.materials import MaterialResolver
 
 
 def _spec(effect_id: str = "t.glow") -> EffectSpec:

@@ -6,12 +6,11 @@ import pytest
 
 from render_shapes import circle, document, ellipse, rect, shape, view
 from s25d.model.view import ConstraintAt
-from s25d.render import contour
-from s25d.render.camera import Camera
-from s25d.render.frame import build_frame
-from s25d.render.grid import MAX_TES_VERTICES, patch_level, tes_vertices
-from s25d.render.grid_capture import capture_grid
-from s25d.render.host_block import GridSettings
+from s25d.render.cpu import contour
+from s25d.render.cpu.camera import Camera
+from s25d.render.cpu.grid import MAX_TES_VERTICES, patch_level, tes_vertices
+from s25d.render.cpu.host_block import GridSettings
+from s25d.render.gl.grid_capture import capture_grid
 from s25d.render.renderer import Renderer, render_view_image
 
 pytestmark = pytest.mark.gl
@@ -128,8 +127,7 @@ def test_draws_are_split_under_llvmpipes_tes_vertex_limit(gl):
         v = view(shape("c", circle(0, 0, radius, 1440)))
         image = render_view_image(document(), v, camera, mode="normals", renderer=renderer)
         grid = renderer.grid
-        plans, _ = renderer.plan(document(), v, "normals")
-        frame = build_frame(v, camera, plans, grid, renderer.segment_px, 1)
+        frame = renderer.plan(renderer.scene(document(), v), camera, mode="normals").frame
         rects = frame.shaded.patches["rect"]
         cell = float(frame.shaded.texels[2, 3])
         costs = [tes_vertices(patch_level(r[2] - r[0], r[3] - r[1], cell, grid)) for r in rects]
@@ -157,8 +155,7 @@ def test_the_grid_covers_only_what_is_on_screen(gl):
     try:
         counts = []
         for v in (whole, half_off, off):
-            plans, _ = renderer.plan(document(), v, "normals")
-            frame = build_frame(v, camera, plans, renderer.grid, renderer.segment_px, 1)
+            frame = renderer.plan(renderer.scene(document(), v), camera, mode="normals").frame
             rects = frame.shaded.patches["rect"]
             cell = float(frame.shaded.texels[2, 3])
             counts.append(sum(tes_vertices(patch_level(r[2] - r[0], r[3] - r[1], cell, renderer.grid)) for r in rects))

@@ -6,7 +6,7 @@ import pytest
 
 from render_shapes import circle, document, rect, shape, view
 from s25d.model.document import Material
-from s25d.render.camera import Camera
+from s25d.render.cpu.camera import Camera
 from s25d.render.renderer import render_view_image
 
 pytestmark = pytest.mark.gl

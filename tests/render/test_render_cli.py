@@ -6,7 +6,9 @@ import pytest
 from PIL import Image
 
 from s25d.cli.main import main
+from s25d.io.archive import load_document, save_document
 from s25d.resources import sample
+from tubes import tube_document, tubes
 
 pytestmark = pytest.mark.gl
 
@@ -18,7 +20,7 @@ def bunny(tmp_path_factory) -> str:
     return str(path)
 
 
-def read(path) -> np.ndarray:  # noqa: ANN001
+def read(path) -> np.ndarray:
     with Image.open(path) as image:
         assert image.mode == "RGBA"
         return np.asarray(image)
@@ -47,6 +49,25 @@ def test_render_normals_uses_the_normal_map_encoding(gl, bunny, tmp_path):
     assert np.all(image[image[..., 3] == 0][:, :3] == 0)
 
 
+def test_render_normal_field_overrides_the_files_choice_for_one_render(gl, tmp_path):
+    tight_c = tubes()[3]
+    files = {}
+    for field in ("paper", "shape-aware"):
+        files[field] = tmp_path / f"{field}.s25d"
+        save_document(tube_document(tight_c, field), files[field])
+
+    def render(model, *extra):
+        out = tmp_path / f"{model.stem}{'-'.join(extra)}.png"
+        assert main(["render", str(model), "--size", "200x200", "--normals", *extra, "-o", str(out)]) == 0
+        return read(out)
+
+    paper, shape_aware = render(files["paper"]), render(files["shape-aware"])
+    assert not np.array_equal(paper, shape_aware), "the file's choice is used"
+    assert np.array_equal(render(files["paper"], "--normal-field", "shape-aware"), shape_aware)
+    assert np.array_equal(render(files["shape-aware"], "--normal-field", "paper"), paper)
+    assert load_document(files["paper"]).parts[0].normal_field == "paper", "the file is left as it was"
+
+
 def test_render_effect_everywhere_changes_the_picture(gl, bunny, tmp_path):
     plain, phong = tmp_path / "plain.png", tmp_path / "phong.png"
     assert main(["render", bunny, "--size", "160x120", "-o", str(plain)]) == 0
@@ -62,6 +83,7 @@ def test_render_effect_everywhere_changes_the_picture(gl, bunny, tmp_path):
         (["--effect", "nobody.nothing"], "s25d: --effect: no installed effect 'nobody.nothing'"),
         (["--pitch", "120"], "s25d render: argument --pitch: '120' is outside -90..90 degrees (see s25d render --help)"),
         (["--samples", "99"], "s25d render: argument --samples: '99': use 1 (none), 4, 9 or 16 samples per pixel"),
+        (["--normal-field", "teddy"], "s25d render: argument --normal-field: invalid choice: 'teddy'"),
     ],
 )
 def test_render_errors_are_one_line(gl, bunny, tmp_path, capsys, args, message):

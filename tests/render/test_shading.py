@@ -11,10 +11,10 @@ import pytest
 from render_shapes import circle, document, ellipse, shape, view
 from s25d.effects.spec import EffectSpec, Param
 from s25d.model.document import Light, Material
-from s25d.render.camera import Camera
+from s25d.render.cpu.camera import Camera
 from s25d.render.gl.objects import LIVE, live_objects
+from s25d.render.gl.targets import RenderTarget
 from s25d.render.renderer import Renderer, render_view_image
-from s25d.render.targets import RenderTarget
 
 pytestmark = pytest.mark.gl
 

@@ -7,10 +7,10 @@ import pytest
 from render_shapes import circle, document, rect, shape
 from s25d.model.document import Stroke
 from s25d.model.view import ShapeAt, ViewAt
-from s25d.render.camera import Camera
-from s25d.render.polyline import inside, winding_numbers
+from s25d.render.cpu.camera import Camera
+from s25d.render.cpu.polyline import inside, winding_numbers
+from s25d.render.cpu.strokes import stroke_triangles
 from s25d.render.renderer import render_view_image
-from s25d.render.strokes import stroke_triangles
 
 CAM = Camera((0.0, 0.0), 1.0, 200, 160)
 

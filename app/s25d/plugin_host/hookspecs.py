@@ -30,9 +30,10 @@ def s25d_register_effects() -> list[EffectSpec]:
     """Return the shading effects this plugin provides.
 
     Called once per plugin when s25d starts. Each ``EffectSpec`` declares a stable id
-    (``vendor.name``), a SemVer version, a display name, a typed parameter schema, the GLSL
+    (``namespace.name``, the namespace being this plugin's distribution name), a SemVer version, a display name, a typed parameter schema, the GLSL
     of its proxy-sphere pass (``vec4 effect_sphere(vec3 n, vec3 v)``), optionally a surface
     snippet and a geometry snippet, and its preset materials. The host validates the schema
     and compiles the GLSL; an effect that fails is disabled and reported, the others load.
     A hook that raises disables this plugin only.
     """
+    raise NotImplementedError  # a specification: pluggy calls the plugins' implementations

@@ -15,8 +15,8 @@ top-level names its snippets define (and its ``p_*`` uniforms) are renamed with 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from s25d.effects.spec import EffectSpec
 from s25d.errors import ShaderCompileError
@@ -199,6 +199,6 @@ def compose(
     return builder.source(template_label)
 
 
-def compose_file(relpath: str, loader: Loader, **kwargs) -> StageSource:  # noqa: ANN003
+def compose_file(relpath: str, loader: Loader, **kwargs) -> StageSource:
     """``compose`` on a shader file of the tree, e.g. ``compose_file("core/fan.vert", read_shader)``."""
     return compose(loader(relpath), relpath, loader, **kwargs)

@@ -9,8 +9,8 @@ from __future__ import annotations
 import ctypes
 from typing import Protocol
 
-from s25d.render.gl import platform as _platform  # noqa: F401
 from s25d.errors import GLContextError
+from s25d.render.gl import platform as _platform  # noqa: F401
 
 EGL_PLATFORM_SURFACELESS_MESA = 0x31DD
 EGL_PLATFORM_DEVICE_EXT = 0x313F
@@ -59,8 +59,8 @@ class EGLHeadlessContext:
             raise GLContextError(f"EGL: cannot create an OpenGL {major}.{minor} core context")
         self.make_current()
 
-    def _open_display(self):  # noqa: ANN202 - an opaque EGLDisplay
-        EGL = self._egl
+    def _open_display(self):
+        EGL = self._egl  # noqa: N806 - the EGL module
         from OpenGL.EGL.EXT.platform_base import eglGetPlatformDisplayEXT
 
         major, minor = EGL.EGLint(), EGL.EGLint()
@@ -89,7 +89,7 @@ class EGLHeadlessContext:
             from OpenGL.EGL.EXT.device_base import eglQueryDevicesEXT
             from OpenGL.EGL.EXT.platform_base import eglGetPlatformDisplayEXT
 
-            EGL = self._egl
+            EGL = self._egl  # noqa: N806 - the EGL module
             devices = (EGL.EGLDeviceEXT * 8)()
             count = EGL.EGLint()
             eglQueryDevicesEXT(8, devices, ctypes.pointer(count))
@@ -98,7 +98,7 @@ class EGLHeadlessContext:
             return []
 
     def make_current(self) -> None:
-        EGL = self._egl
+        EGL = self._egl  # noqa: N806 - the EGL module
         if not EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, self.context):
             raise GLContextError("EGL: eglMakeCurrent failed")
 
@@ -106,7 +106,7 @@ class EGLHeadlessContext:
         return 0
 
     def release(self) -> None:
-        EGL = self._egl
+        EGL = self._egl  # noqa: N806 - the EGL module
         if self.context:
             EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, EGL.EGL_NO_CONTEXT)
             EGL.eglDestroyContext(self.display, self.context)

@@ -9,6 +9,7 @@ test checks that they match.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -110,7 +111,7 @@ def tonal_art_map(tile: int = 128, targets: tuple[float, ...] = (0.015, 0.07, 0.
     return (np.repeat(grey[..., None], 3, axis=2) * 255.0 + 0.5).astype(np.uint8)
 
 
-IMAGES = {
+IMAGES: dict[str, Callable[[], np.ndarray]] = {
     "environment.png": environment,
     "matcap_clay.png": matcap,
     "hatching_tam.png": tonal_art_map,

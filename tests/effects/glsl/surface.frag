@@ -8,6 +8,8 @@ struct S25DSurface {
     vec3 model_pos;
     float time;
     float contour_px;
+    float shadow;
+    vec4 shadowed;
 };
 float harness_contour_px;  // the ball's rim distance in pixels, set per fragment by main
 float s25d_contour_px_exact() { return harness_contour_px; }
@@ -32,5 +34,8 @@ void main()
     s.time = s25d_time;
     harness_contour_px = (1.0 - sqrt(r2)) * 0.5 * min(harness_size.x, harness_size.y);
     s.contour_px = harness_contour_px;
-    frag_color = effect_surface(effect_sphere(n, vec3(0.0, 0.0, 1.0)), s);
+    vec4 lit = effect_sphere(n, vec3(0.0, 0.0, 1.0));
+    s.shadow = 0.0;  // the harness casts no shadows
+    s.shadowed = lit;
+    frag_color = effect_surface(lit, s);
 }

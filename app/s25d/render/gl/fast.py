@@ -17,8 +17,6 @@ import ctypes
 from collections.abc import Sequence
 
 import numpy as np
-
-from s25d.render.gl import platform as _platform  # noqa: F401
 import OpenGL.platform as _gl_platform
 
 _BUFFER_SUB_DATA = ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.c_ssize_t, ctypes.c_ssize_t, ctypes.c_void_p)
@@ -36,7 +34,7 @@ def _entry(name: str, prototype: type) -> object:
     return function
 
 
-def glBufferSubData(target: int, offset: int, size: int, data: np.ndarray) -> None:
+def glBufferSubData(target: int, offset: int, size: int, data: np.ndarray) -> None:  # noqa: N802 - GL's name
     """``glBufferSubData`` of a C-contiguous array's first ``size`` bytes."""
     if not data.flags.c_contiguous:
         raise ValueError("glBufferSubData needs a C-contiguous array")
@@ -49,7 +47,7 @@ def int_array(values: Sequence[int]) -> ctypes.Array:
     return (ctypes.c_int * len(values))(*values)
 
 
-def glMultiDrawArrays(mode: int, first: np.ndarray | ctypes.Array, count: np.ndarray | ctypes.Array, drawcount: int) -> None:
+def glMultiDrawArrays(mode: int, first: np.ndarray | ctypes.Array, count: np.ndarray | ctypes.Array, drawcount: int) -> None:  # noqa: N802 - GL's name
     """``glMultiDrawArrays`` of ``first`` and ``count`` (``drawcount`` of each): int32 arrays, or
     C int arrays from ``int_array`` (a frame's few ranges: no numpy call)."""
     if len(first) < drawcount or len(count) < drawcount:

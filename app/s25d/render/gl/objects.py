@@ -10,13 +10,10 @@ import ctypes
 from collections import Counter
 
 import numpy as np
-
-from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
-from s25d.render.gl import fast
-
 from s25d.errors import S25DError
+from s25d.render.gl import fast
 
 LIVE: Counter[str] = Counter()
 

@@ -12,7 +12,6 @@ import ctypes
 import re
 from dataclasses import dataclass, field
 
-from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
 from s25d.errors import ShaderCompileError
@@ -53,12 +52,43 @@ class StageSource:
         return self.label, line
 
 
+def _log_message(raw: str) -> tuple[int, str] | None:
+    """(driver line, message) of one log line, or None for a line without a location."""
+    match = _LOG_LINE.match(raw.strip())
+    return (int(match.group(2)), match.group(3)) if match else None
+
+
+def _continuation(message: str) -> str | None:
+    """The text of a line that continues the error before it, or None.
+
+    Mesa writes an overload error's candidates as further errors at the same place whose
+    text is indented (``error:    float s25d_noise(vec2)``)."""
+    body = re.sub(r"^(?:error|ERROR)\s*:", "", message, count=1)
+    indented = body.startswith(("  ", "\t"))  # more than the one space after "error:"
+    return body.strip() if body != message and indented and body.strip() else None
+
+
 def _first_error(stage: StageSource, log: str) -> str:
-    for raw in log.splitlines():
-        match = _LOG_LINE.match(raw.strip())
-        if match and "error" in raw.lower():
-            label, line = stage.origin(int(match.group(2)))
-            return f"{label}:{line}: {match.group(3).strip()}"
+    """``file:line: message`` of the first error, with its continuation lines on the same line."""
+    lines = log.splitlines()
+    for index, raw in enumerate(lines):
+        parsed = _log_message(raw)
+        if parsed is None or "error" not in raw.lower():
+            continue
+        label, line = stage.origin(parsed[0])
+        parts = [parsed[1].strip()]
+        for follow in lines[index + 1:]:
+            more = _log_message(follow)
+            if more is None:
+                if not follow.strip():
+                    break
+                parts.append(follow.strip())
+                continue
+            text = _continuation(more[1]) if more[0] == parsed[0] else None
+            if text is None:
+                break
+            parts.append(text)
+        return f"{label}:{line}: {' '.join(parts)}"
     return f"{stage.label}: {log.strip().splitlines()[0] if log.strip() else 'compile failed'}"
 
 

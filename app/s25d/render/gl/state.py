@@ -13,9 +13,8 @@ from __future__ import annotations
 import ctypes
 from dataclasses import dataclass
 
-from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
-from OpenGL.raw.GL.VERSION import GL_1_0 as _raw
+from OpenGL.raw.GL.VERSION import GL_1_0 as _raw  # noqa: N811 - PyOpenGL's raw module
 
 CAPABILITIES = (GL.GL_BLEND, GL.GL_STENCIL_TEST, GL.GL_DEPTH_TEST, GL.GL_SCISSOR_TEST, GL.GL_CULL_FACE)
 BLEND_FUNC = (GL.GL_BLEND_SRC_RGB, GL.GL_BLEND_DST_RGB, GL.GL_BLEND_SRC_ALPHA, GL.GL_BLEND_DST_ALPHA)
@@ -67,7 +66,7 @@ class SavedState:
     unpack_alignment: int
 
     @classmethod
-    def capture(cls) -> "SavedState":
+    def capture(cls) -> SavedState:
         return cls(
             viewport=get_integers(GL.GL_VIEWPORT, 4),  # type: ignore[arg-type]
             enabled=tuple(bool(_raw.glIsEnabled(cap)) for cap in CAPABILITIES),

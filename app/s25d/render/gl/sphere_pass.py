@@ -9,16 +9,16 @@ time when it reads ``s25d_time``. Everything else reuses the cached texture.
 from __future__ import annotations
 
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
-from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
 from s25d.effects.spec import EffectSpec, params_key
+from s25d.render.cpu.host_block import LightState
 from s25d.render.gl.objects import Framebuffer, Program, Texture, VertexArray
 from s25d.render.gl.state import get_integer
-from s25d.render.host_block import LightState
 
 SPHERE_SIZE = 256
 MAX_SPHERES = 64
@@ -45,7 +45,7 @@ _VALUES_KEYS: dict[int, tuple[dict[str, Any], str]] = {}
 
 def values_key(values: dict[str, Any]) -> str:
     """``params_key(values)``, remembered for the same dict: a material's resolved values are
-    one dict from frame to frame until it changes (render.materials), and hashing them again
+    one dict from frame to frame until it changes (render/cpu/materials.py), and hashing them again
     (JSON, then SHA-256) is the most of a sphere's per-frame check. The renderer never
     changes a values dict after it is made."""
     kept = _VALUES_KEYS.get(id(values))

@@ -13,13 +13,12 @@ from __future__ import annotations
 import ctypes
 import math
 
-from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
-from OpenGL.raw.GL.VERSION import GL_3_0 as _raw30
+from OpenGL.raw.GL.VERSION import GL_3_0 as _raw30  # noqa: N811 - PyOpenGL's raw module
 
 from s25d.render.gl.objects import Framebuffer, Program, Renderbuffer, Texture, VertexArray
+from s25d.render.gl.programs import build_program
 from s25d.render.gl.state import get_integer
-from s25d.render.programs import build_program
 
 SCENE_UNIT = 0
 

@@ -6,21 +6,23 @@ draw ranges of them. Python loops here run per part or per path, never per verte
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
 
-from s25d.model.view import ShapeAt, ViewAt
-from s25d.render.camera import Camera
-from s25d.render.contour import CONSTRAINT_STEP_PX, SEGMENT_PX, closed_pixel_rings, contour_samples_many, inward_right_sides
-from s25d.render.grid import ShadedParts, pack_parts
-from s25d.render.host_block import GridSettings
 from s25d.model.document import Stroke
-from s25d.render.polyline import Rings, decimate_for_screen, decimated_rings
-from s25d.render.fringe import FLOATS as FRINGE_FLOATS
-from s25d.render.fringe import fill_fringes, fringe_strip_lengths, miter_normals, stroke_fringe
-from s25d.render.strokes import stroke_triangles
+from s25d.model.view import ShapeAt, ViewAt
+from s25d.render.cpu.camera import Camera
+from s25d.render.cpu.clip_plan import ClipDraw, add_clips
+from s25d.render.cpu.contour import CONSTRAINT_STEP_PX, SEGMENT_PX, closed_pixel_rings, contour_samples_many, inward_right_sides
+from s25d.render.cpu.fringe import FLOATS as FRINGE_FLOATS
+from s25d.render.cpu.fringe import fill_fringes, fringe_strip_lengths, miter_normals, stroke_fringe
+from s25d.render.cpu.grid import ShadedParts, pack_parts
+from s25d.render.cpu.host_block import GridSettings
+from s25d.render.cpu.medial import medial_radii_many
+from s25d.render.cpu.polyline import Rings, decimate_for_screen, decimated_rings
+from s25d.render.cpu.strokes import stroke_triangles
 
 FILL_STEP_PX = 6.0  # stencil contour: a vertex every 6 px (final image) or 8 degrees of turning
 COVER_MARGIN_PX = 1.0
@@ -28,7 +30,8 @@ STENCIL_INSET_PX = 0.5  # target pixels: the fringe covers the contour's half pi
 FLAT_NORMAL = np.array([0.5, 0.5, 1.0, 1.0])  # n = (0, 0, 1) encoded as n * 0.5 + 0.5, opaque
 
 FillKind = Literal["solid", "shaded", "none"]
-NO_COLOR = (0.0, 0.0, 0.0, 0.0)  # premultiplied transparent: a part's colour until it is set
+NO_COLOR = np.zeros(4)  # premultiplied transparent: a part's colour until it is set (read-only, shared)
+NO_COLOR.setflags(write=False)
 NO_STROKE = (np.zeros((0, 2)), np.zeros((0, FRINGE_FLOATS)))
 
 
@@ -49,8 +52,12 @@ class PartDraw:
     stroke_cover_first: int = -1
     fringe: tuple[int, int] = (0, 0)
     stroke_fringe: tuple[int, int] = (0, 0)
-    color: np.ndarray | tuple[float, ...] = NO_COLOR  # replaced, never written in place
-    stroke_color: np.ndarray | tuple[float, ...] = NO_COLOR
+    color: np.ndarray = field(default_factory=lambda: NO_COLOR)  # premultiplied RGBA; replaced, never written in place
+    stroke_color: np.ndarray = field(default_factory=lambda: NO_COLOR)
+    stroke_rect_px: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    clip: ClipDraw | None = None  # a clipped part's stencil work (render/cpu/clip_plan.py)
+    clip_rects: list[tuple[float, float, float, float]] | None = None  # what that work covers
+    keeps_clip: bool = False  # its cover leaves the clip region of the next clipped run (clip_plan._clip_part_builds)
 
 
 @dataclass
@@ -151,7 +158,7 @@ def half_extents(shapes: list[ShapeAt]) -> np.ndarray:
     return 0.5 * np.maximum(hi[:, 0] - lo[:, 0], hi[:, 1] - lo[:, 1])
 
 
-def shaded_half_extents(shapes: list[ShapeAt], indices: list[int], outlines: "FillOutlines", camera: Camera) -> list[float]:
+def shaded_half_extents(shapes: list[ShapeAt], indices: list[int], outlines: FillOutlines, camera: Camera) -> list[float]:
     """``half_extents`` of the shaded shapes (model units) from the bounds their stencil rings
     already have (a vertex-thinned subset of their points, which keeps the extremes to within the
     thinning's chord error), except
@@ -210,6 +217,7 @@ class FillOutlines:
     fans: np.ndarray  # (V, 2) stencil triangle fans of every ring of 3+ points, shape after shape
     fan_ranges: list[tuple[int, int]]  # per shape, into ``fans``: all its fans
     fan_counts: list[tuple[int, ...]]  # per shape, the vertices of each of its fans, in order
+    fan_source: np.ndarray | None = None  # (V,) the point of ``thin`` each fan vertex is (inset or not)
     thin: Rings | None = None  # every shape's stencil rings in one array, shape after shape
     ring_owner: np.ndarray | None = None  # (R,) the shape of each ring of ``thin``
     ring_flips: np.ndarray | None = None  # (R,) filled on the ring's right
@@ -304,7 +312,7 @@ def fill_outlines(view: ViewAt, camera: Camera, step_px: float, margin_px: float
             sizes = tuple(b for b in blocks[first:first + n] if b)
             fan_counts.append(sizes)
             fan_ranges.append((starts[first] if sizes else 0, sum(sizes)))
-    return FillOutlines(rings, rects, flips, fans, fan_ranges, fan_counts, thin, owner, ring_flips, offsets, half_px)
+    return FillOutlines(rings, rects, flips, fans, fan_ranges, fan_counts, source, thin, owner, ring_flips, offsets, half_px)
 
 
 def add_fill_fringes(builder: FrameBuilder, outlines: FillOutlines, parts_by_shape: dict[int, PartDraw]) -> None:
@@ -312,7 +320,7 @@ def add_fill_fringes(builder: FrameBuilder, outlines: FillOutlines, parts_by_sha
     stencil rings and their miter normals of ``outlines``; each part is given its range of
     whole rings, and the vertices of a shaded part carry its shaded index."""
     thin, owner = outlines.thin, outlines.ring_owner
-    if thin is None or owner is None or not len(thin.points):
+    if thin is None or owner is None or outlines.ring_flips is None or not len(thin.points):
         return
     shaded_index = np.zeros(len(outlines.rings))
     for index, part in parts_by_shape.items():
@@ -376,6 +384,7 @@ def build_frame(
             stroke_rect = rect_of([stroke_tris], (COVER_MARGIN_PX + 1.0) * supersampling)
             part.stroke_color = FLAT_NORMAL.copy() if normal_map else premultiplied(stroke.color, shape.opacity)
             part.stroke_cover_first = builder.add_cover(stroke_rect, part.stroke_color)
+            part.stroke_rect_px = stroke_rect
             part.stroke_fringe = builder.add_fringe(stroke_fringe_vertices)
         if rings:
             first, length = outlines.fan_ranges[index]
@@ -384,6 +393,8 @@ def build_frame(
             fringes[index] = part
         parts.append(part)
     add_fill_fringes(builder, outlines, fringes)
+    if any(shape.clip is not None for shape in view.shapes):
+        add_clips(builder, view, outlines, parts, fans_first, STENCIL_INSET_PX)
     shaded_of_shape = np.full(len(view.shapes), -1, dtype=np.int64)
     shaded_indices = [0] * len(shaded_shapes)  # the view index of each shaded shape
     for index, part in fringes.items():
@@ -394,6 +405,9 @@ def build_frame(
         shaded_shapes, camera, segment_px * supersampling, CONSTRAINT_STEP_PX * supersampling, shaded_flips,
         outlines.shaded_rings(shaded_of_shape),
     )
+    shape_aware = [kept for shape, kept in zip(shaded_shapes, samples) if shape.normal_field == "shape-aware"]
+    for aware, radii in zip(shape_aware, medial_radii_many([aware.segments for aware in shape_aware])):
+        aware.radii = radii
     screen = (-COVER_MARGIN_PX, -COVER_MARGIN_PX, camera.width + COVER_MARGIN_PX, camera.height + COVER_MARGIN_PX)
     rules = [shape.fill_rule for shape in shaded_shapes]
     extras = [(float(shape.opacity), float(shape.depth), float(half))

@@ -27,9 +27,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from s25d.model.geometry import as_complex
 from s25d.model.view import ConstraintAt, ShapeAt
-from s25d.render.camera import Camera
-from s25d.render.polyline import Rings, as_complex, as_points, inside, next_points, path_length, previous_points, resample, split_rows, winding_numbers
+from s25d.render.cpu.camera import Camera
+from s25d.render.cpu.polyline import Rings, as_points, inside, next_points, path_length, previous_points, resample, split_rows, winding_numbers
 
 SEGMENT_PX = 16.0  # target segment length on screen (final image pixels)
 MIN_SEGMENTS = 12
@@ -42,10 +43,13 @@ MIN_DISTANCE_PX = 1e-3
 
 @dataclass
 class ContourSamples:
-    """One part's samples in window pixels: segments (S, 8) and constraint points (C, 4)."""
+    """One part's samples in window pixels: segments (S, 8) and constraint points (C, 4);
+    ``radii`` (S, 2), the medial-ball radii at each segment's ends, for a part shaded by the
+    shape-aware field (s25d.render.cpu.medial), None for the paper's field."""
 
     segments: np.ndarray
     constraints: np.ndarray
+    radii: np.ndarray | None = None
 
 
 def segment_count(length_px: float, segment_px: float = SEGMENT_PX) -> int:

@@ -12,15 +12,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from s25d.render.contour import inward_right_sides
-from s25d.render.polyline import Rings, as_complex, as_points
-from s25d.render.strokes import MITER_LIMIT
+from s25d.model.geometry import as_complex
+from s25d.render.cpu.contour import inward_right_sides
+from s25d.render.cpu.polyline import Rings, as_points
+from s25d.render.cpu.strokes import MITER_LIMIT
 
 FRINGE_PX = 1.0
 FLOATS = 6  # x, y, nx, ny, signed distance to the contour (px), part index
 
 
-def _quads(
+def fringe_quads(
     p0: np.ndarray, p1: np.ndarray, n0: np.ndarray, n1: np.ndarray, part: float | np.ndarray, width: float,
     shade0: np.ndarray | None = None, shade1: np.ndarray | None = None,
 ) -> np.ndarray:
@@ -153,7 +154,7 @@ def stroke_fringe(
     if not closed and cap == "square":
         a_ext[0] -= unit[0] * half_width
         b_ext[-1] += unit[-1] * half_width
-    strips = [_quads(a_ext + side * half_width, b_ext + side * half_width, side, side, 0.0, width) for side in (left, -left)]
+    strips = [fringe_quads(a_ext + side * half_width, b_ext + side * half_width, side, side, 0.0, width) for side in (left, -left)]
     round_joins = join == "round"
     if round_joins or (cap == "round" and not closed):
         centres = pts if closed else np.vstack([pts[1:-1]] * round_joins + [pts[[0, -1]]] * (cap == "round"))
@@ -163,14 +164,14 @@ def stroke_fringe(
         r0 = np.tile(radial[:-1], (len(centres), 1))
         r1 = np.tile(radial[1:], (len(centres), 1))
         at = np.repeat(centres, n, axis=0)
-        strips.append(_quads(at + r0 * half_width, at + r1 * half_width, r0, r1, 0.0, width))
+        strips.append(fringe_quads(at + r0 * half_width, at + r1 * half_width, r0, r1, 0.0, width))
     if not round_joins and len(a) > 1:
         strips.append(_join_edges(a, unit, left, closed, half_width, join, width))
     if not closed and cap != "round":
         ends = np.array([a_ext[0], b_ext[-1]])
         across = np.array([left[0], left[-1]]) * half_width
         outward = np.array([-unit[0], unit[-1]])
-        strips.append(_quads(ends - across, ends + across, outward, outward, 0.0, width))
+        strips.append(fringe_quads(ends - across, ends + across, outward, outward, 0.0, width))
     return np.vstack(strips)
 
 
@@ -195,7 +196,7 @@ def _join_edges(
     ends = [e_out[~miter], tip[miter], e_out[miter]]
     normals = [direction[~miter], _outward(e_in[miter], tip[miter], joints[miter]), _outward(tip[miter], e_out[miter], joints[miter])]
     p0, p1, n = np.vstack(starts), np.vstack(ends), np.vstack(normals)
-    return _quads(p0, p1, n, n, 0.0, width)
+    return fringe_quads(p0, p1, n, n, 0.0, width)
 
 
 def _outward(p0: np.ndarray, p1: np.ndarray, inner: np.ndarray) -> np.ndarray:

@@ -5,7 +5,7 @@ order. Consecutive parts whose rectangles are apart (by more than a fringe can r
 cover rectangle: the miter limit, in pixels, plus one) touch disjoint pixels and stencil samples,
 so their stencils can be written by one draw, their fringes by one and their covers by one: the
 order between them cannot show. A batch also needs the same fill rule, the same way of drawing
-(one material, or one solid colour), no strokes, and ranges that follow each other in the frame's buffers
+(one material, or one solid colour), no strokes, the same clip run (render/cpu/clip_plan.py), and ranges that follow each other in the frame's buffers
 (they do: the CPU stage lays parts out in drawing order). An effect with a geometry pass (fur)
 draws past its parts' outlines: its parts join a batch only when the effect declares how far
 (``EffectSpec.geometry_reach``) and they are that much farther apart; their grid triangles are
@@ -16,19 +16,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from s25d.render.frame import PartDraw
-from s25d.render.grid import MAX_TES_VERTICES, RECORD_TEXELS, ShadedParts
-from s25d.render.materials import Shading
-from s25d.render.strokes import MITER_LIMIT
+from s25d.render.cpu.frame import PartDraw
+from s25d.render.cpu.grid import MAX_TES_VERTICES, ShadedParts
+from s25d.render.cpu.materials import Shading
+from s25d.render.cpu.strokes import MITER_LIMIT
 
 APART_PX = MITER_LIMIT + 1.0  # a fringe reaches at most the miter limit past its contour
 
 
 @dataclass
 class Batch:
-    """Parts drawn together; ``parts[0]`` gives the state (rule, material, colour)."""
+    """Parts drawn together; ``parts[0]`` gives the state (rule, colour), ``shading`` the
+    material they share (its effect, values and solid colour)."""
 
     parts: list[PartDraw] = field(default_factory=list)
+    shading: Shading | None = None
 
     @property
     def fan(self) -> tuple[int, int]:
@@ -45,6 +47,12 @@ class Batch:
     def fringe(self) -> tuple[int, int]:
         return _joined([part.fringe for part in self.parts])
 
+    @property
+    def clip_fringe(self) -> tuple[int, int]:
+        """The clip edge's fringe of a batch of clipped parts (render/cpu/clip_plan.py)."""
+        ranges = [part.clip.fringe for part in self.parts if part.clip is not None and part.clip.fringe[1]]
+        return _joined(ranges) if ranges else (0, 0)
+
 
 def _joined(ranges: list[tuple[int, int]]) -> tuple[int, int]:
     """One (first, count) range over consecutive ranges (a batch's parts follow each other)."""
@@ -59,6 +67,14 @@ def _apart(a: tuple[float, float, float, float], b: tuple[float, float, float, f
 
 def _follows(first: tuple[int, int], second: tuple[int, int]) -> bool:
     return first[0] + first[1] == second[0]
+
+
+def _same_clip_run(last: PartDraw, part: PartDraw) -> bool:
+    """Whether two parts are both unclipped, or clipped parts of one run that shares its clip
+    stencil (render/cpu/clip_plan.py: a run's clip edge fringes are laid out one after another)."""
+    if last.clip is None or part.clip is None:
+        return last.clip is None and part.clip is None
+    return last.clip.region_first == part.clip.region_first
 
 
 def geometry_margin(shading: Shading, reach_scale: float, reach_extra: float) -> float | None:
@@ -87,6 +103,8 @@ def joins(batch: Batch, part: PartDraw, shadings: list[Shading], margin: float =
         return False
     if part.stroke_cover_first >= 0 or not _follows(last.fan, part.fan) or not _follows(last.fringe, part.fringe):
         return False
+    if not _same_clip_run(last, part) or head.keeps_clip or part.keeps_clip:
+        return False  # a part whose cover builds the next run's clip region is drawn alone
     if fill == "shaded":
         mine, theirs = shadings[part.view_index], shadings[head.view_index]
         if mine.effect is None or mine.material is None or theirs.material is None:
@@ -117,27 +135,31 @@ def group_parts(parts: list[PartDraw], shadings: list[Shading], margin: float = 
         if batches and joins(batches[-1], part, shadings, margin, reach_scale, reach_extra):
             batches[-1].parts.append(part)
         else:
-            batches.append(Batch([part]))
+            batches.append(Batch([part], shadings[part.view_index]))
     return batches
 
 
-def write_triangle_bases(batches: list[Batch], shaded: ShadedParts, shadings: list[Shading]) -> None:
-    """Into the record of each shaded part of a geometry effect (texel 3, y:
-    ``shaders/lib/parts.glsl``), how many grid triangles the earlier parts of its batch capture:
-    the geometry pass numbers each part's triangles from 0 however its part is batched, so what
-    it grows per triangle (fur's strands, seeded by that number) does not change when the
-    batches do. (Records hold 0 there from ``pack_parts``: a part alone needs nothing.)"""
+def triangle_bases(batches: list[Batch], shaded: ShadedParts) -> dict[int, int]:
+    """For each shaded part of a geometry effect batched after others (by shaded index), how
+    many grid triangles the earlier parts of its batch capture; it goes into the part's record
+    (texel 3, y: ``shaders/lib/parts.glsl``, render/cpu/plan.py). The geometry pass numbers each
+    part's triangles from 0 however its part is batched, so what it grows per triangle (fur's
+    strands, seeded by that number) does not change when the batches do. (Records hold 0 there
+    from ``pack_parts``: a part alone, or first in its batch, needs nothing.)"""
+    bases: dict[int, int] = {}
     for batch in batches:
         head = batch.parts[0]
         if len(batch.parts) < 2 or head.fill != "shaded":
             continue
-        effect = shadings[head.view_index].effect
+        effect = batch.shading.effect if batch.shading is not None else None
         if effect is None or not effect.geometry_glsl:
             continue
         base = 0
         for part in batch.parts:
-            shaded.texels[part.shaded_index * RECORD_TEXELS + 3, 1] = base
+            if base:
+                bases[part.shaded_index] = base
             base += shaded.triangles[part.shaded_index]
+    return bases
 
 
 def grid_ranges(batch: Batch, shaded: ShadedParts) -> list[tuple[int, int]]:

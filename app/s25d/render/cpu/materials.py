@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import copy
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, Protocol
 
 from s25d.effects.params import ResolvedMaterial, resolve_material
 from s25d.effects.spec import EffectSpec
@@ -17,6 +17,12 @@ from s25d.model.document import Document, Material
 from s25d.model.view import ShapeAt, ViewAt
 
 RGBA = tuple[float, float, float, float]
+
+
+class EffectSource(Protocol):
+    """Installed effects by id: a plugin registry, or the renderer's ``EffectTable``."""
+
+    def get(self, effect_id: str) -> EffectSpec | None: ...
 
 
 @dataclass
@@ -41,7 +47,7 @@ class MaterialResolver:
     what they were: each frame then compares them instead (the parameters by value, so an
     edit in place is seen)."""
 
-    def __init__(self, doc: Document, effects: Any, cache: dict[str, tuple] | None = None) -> None:
+    def __init__(self, doc: Document, effects: EffectSource, cache: dict[str, tuple] | None = None) -> None:
         self.doc = doc
         self.effects = effects
         self._resolved: dict[str, ResolvedMaterial] = {}

@@ -5,7 +5,7 @@ changing an effect's parameters only sets uniforms, it never recompiles.
 """
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from s25d.effects.spec import EffectSpec
 from s25d.render.composer import compose_file

@@ -11,20 +11,15 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-
-from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
-from s25d.model.anchors import view_rotation
 from s25d.model.document import Document
 from s25d.model.view import ViewAt
-from s25d.render.camera import Camera
-from s25d.render.contour import ContourSamples
-from s25d.render.frame import build_frame
+from s25d.render.cpu.camera import Camera
+from s25d.render.cpu.contour import ContourSamples
 from s25d.render.gl.objects import Buffer
-from s25d.render.host_block import light_state, pack
-from s25d.render.programs import build_program
-from s25d.render.shaded_pass import GRID_STAGES
+from s25d.render.gl.programs import build_program
+from s25d.render.gl.shaded_pass import GRID_STAGES
 
 if TYPE_CHECKING:
     from s25d.render.renderer import Renderer
@@ -43,13 +38,9 @@ class CapturedGrid:
 
 def capture_grid(renderer: Renderer, doc: Document, view: ViewAt, camera: Camera) -> list[CapturedGrid]:
     """Every fill shape's grid vertices and GPU normals, as the normal-map pass computes them."""
-    k = renderer.factor_for(camera)
-    scene = renderer.scene_camera(camera)
-    grid = renderer.grid.scaled(k)
-    plans, _ = renderer.plan(doc, view, "normals")
-    frame = build_frame(view, scene, plans, grid, renderer.segment_px, k)
-    rotation = view_rotation(view.pitch, view.yaw)
-    renderer.host.upload(pack(rotation, light_state(doc, rotation), 0.0, scene, grid))
+    plan = renderer.plan(renderer.scene(doc, view), camera, mode="normals")
+    frame, scene = plan.frame, plan.camera
+    renderer.host.upload(plan.host_block)
     renderer.shaded.upload(frame.shaded)
     program = renderer.programs.get(
         ("grid-capture",),

@@ -8,10 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-
-def as_complex(points: np.ndarray) -> np.ndarray:
-    """(N, 2) float64 points as (N,) complex x + iy (a view when they are contiguous float64)."""
-    return np.ascontiguousarray(points, dtype=np.float64).view(np.complex128)[:, 0]
+from s25d.model.geometry import as_complex
 
 
 def as_points(values: np.ndarray) -> np.ndarray:
@@ -164,7 +161,7 @@ class Rings:
     lengths: np.ndarray
 
     @staticmethod
-    def of(rings: list[np.ndarray]) -> "Rings":
+    def of(rings: list[np.ndarray]) -> Rings:
         lengths = np.array([len(ring) for ring in rings], dtype=np.int64)
         points = np.concatenate(rings) if rings else np.zeros((0, 2))
         return Rings(np.asarray(points, dtype=np.float64), np.cumsum(lengths) - lengths, lengths)
@@ -239,7 +236,7 @@ class Rings:
         normal *= np.where(np.asarray(flips, dtype=bool), -1.0, 1.0)[self.ring_of()]
         return as_points(normal)
 
-    def resampled(self, counts: np.ndarray, edges: np.ndarray | None = None) -> "Rings":
+    def resampled(self, counts: np.ndarray, edges: np.ndarray | None = None) -> Rings:
         """Every ring resampled to ``counts[r]`` points evenly spaced by arc length (as
         ``resample(ring, True, count)`` does ring by ring), with one interpolation for all;
         ``edges``: ``edge_lengths()`` when already known."""

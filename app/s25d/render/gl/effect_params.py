@@ -8,11 +8,10 @@ from __future__ import annotations
 
 import hashlib
 import io
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
-
-from s25d.render.gl import platform as _platform  # noqa: F401
 from OpenGL import GL
 
 from s25d.effects.spec import EffectSpec
@@ -48,7 +47,10 @@ def bind_sampler_units(program: Program, spec: EffectSpec) -> None:
 
 def _as_rgba(value: Any) -> tuple[float, float, float, float]:
     values = [float(v) for v in value]
-    return (values + [1.0] * 4)[:4] if len(values) >= 3 else (1.0, 0.0, 1.0, 1.0)
+    if len(values) < 3:
+        return (1.0, 0.0, 1.0, 1.0)
+    r, g, b, a = (values + [1.0])[:4]
+    return (r, g, b, a)
 
 
 def set_values(program: Program, spec: EffectSpec, values: dict[str, Any]) -> None:
@@ -110,7 +112,7 @@ class ImageTextures:
         self._textures[key] = texture
         return texture
 
-    def bind(self, spec: EffectSpec, values: dict[str, Any], assets: dict[str, bytes],
+    def bind(self, spec: EffectSpec, values: dict[str, Any], assets: Mapping[str, bytes],
              bound: dict[int, int] | None = None) -> None:
         """Bind every texture parameter's image to its unit (built-in image for "" or a missing
         asset); ``bound`` (unit -> texture id, kept up to date) skips what is bound already."""

@@ -1,4 +1,4 @@
-"""The host uniform block (shaders/lib/host.glsl), packed std140 and uploaded once per frame.
+"""The host uniform block's contents (shaders/lib/host.glsl), packed std140 once per frame.
 
 Every program reads lights, time, view rotation, viewport and grid settings from this one
 block at binding 0, so switching programs costs no uniform calls.
@@ -6,17 +6,14 @@ block at binding 0, so switching programs costs no uniform calls.
 from __future__ import annotations
 
 import math
-
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
-from s25d.render.gl import platform as _platform  # noqa: F401
-from OpenGL import GL
-
-from s25d.model.document import Document
-from s25d.render.camera import Camera
-from s25d.render.gl.objects import Buffer
+from s25d.model.document import Light
+from s25d.render.cpu.camera import Camera
 
 MAX_LIGHTS = 8
 BLOCK_BINDING = 0
@@ -31,8 +28,19 @@ class LightState:
     colors: tuple[tuple[float, float, float], ...]
 
 
-def light_state(doc: Document, rotation: np.ndarray) -> LightState:
-    """The document's lights in view space: turned by ``rotation`` when they live in model space."""
+class Lit(Protocol):
+    """What the lights are read from: a Document or a Scene."""
+
+    @property
+    def lights(self) -> Sequence[Light]: ...
+
+    @property
+    def light_space(self) -> str: ...
+
+
+def light_state(doc: Lit, rotation: np.ndarray) -> LightState:
+    """The lights of ``doc`` (a Document or a Scene) in view space: turned by ``rotation`` when
+    they live in model space."""
     dirs, colors = [], []
     turn = rotation.tolist() if doc.light_space == "model" else None
     for light in doc.lights[:MAX_LIGHTS]:  # in plain floats: a few lights, every frame
@@ -41,7 +49,8 @@ def light_state(doc: Document, rotation: np.ndarray) -> LightState:
             x, y, z = (row[0] * x + row[1] * y + row[2] * z for row in turn)
         size = max(math.sqrt(x * x + y * y + z * z), 1e-12)
         dirs.append((round(x / size, 6), round(y / size, 6), round(z / size, 6)))
-        colors.append(tuple(round(float(c) * float(light.intensity), 6) for c in light.color))
+        r, g, b = (round(float(c) * float(light.intensity), 6) for c in light.color)
+        colors.append((r, g, b))
     return LightState(tuple(dirs), tuple(colors))
 
 
@@ -55,7 +64,7 @@ class GridSettings:
     constraint_radius_px: float = 40.0
     constraint_softening_px: float = 5.0
 
-    def scaled(self, factor: float) -> "GridSettings":
+    def scaled(self, factor: float) -> GridSettings:
         """The same density for an image ``factor`` times larger (supersampling)."""
         return GridSettings(
             self.cell_px * factor, self.min_level, self.max_level,
@@ -81,17 +90,3 @@ def pack(
     data[84:88] = (grid.cell_px, grid.min_level, grid.max_level, grid.constraint_radius_px)
     data[88:90] = (supersampling, grid.constraint_softening_px)
     return data
-
-
-class HostBlock:
-    """The uniform buffer behind ``S25DHost``."""
-
-    def __init__(self) -> None:
-        self.buffer = Buffer(GL.GL_UNIFORM_BUFFER, GL.GL_DYNAMIC_DRAW)
-
-    def upload(self, data: np.ndarray) -> None:
-        self.buffer.upload(data)
-        GL.glBindBufferBase(GL.GL_UNIFORM_BUFFER, BLOCK_BINDING, self.buffer.id)
-
-    def release(self) -> None:
-        self.buffer.release()

@@ -9,15 +9,16 @@ beyond 65,536.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from s25d.render.contour import ContourSamples
-from s25d.render.host_block import GridSettings
+from s25d.render.cpu.contour import ContourSamples
+from s25d.render.cpu.host_block import GridSettings
 
 MAX_TES_VERTICES = 65536
-RECORD_TEXELS = 4  # per part: ranges, rectangle, (opacity, depth, half extent, cell), (fill rule, triangle base, 0, 0)
+RECORD_TEXELS = 4  # per part: ranges, rectangle, (opacity, depth, half extent, cell), (fill rule, triangle base, radii, field)
 PATCH_DTYPE = np.dtype([("rect", np.float32, 4), ("part", np.int32), ("levels", np.float32, 2)])
 """One grid patch: its rectangle (pixels), shaded part, and tessellation levels (x, y), which the
 CPU sets (``patch_level``) and the control shader uses as they are: the triangles and evaluation
@@ -107,7 +108,7 @@ def pack_parts(
     extras: list[tuple[float, float, float]],
     grid: GridSettings,
     viewport: tuple[float, float, float, float] | None = None,
-    fill_rules: list[str] | None = None,
+    fill_rules: Sequence[str] | None = None,
 ) -> ShadedParts:
     """Lay out every shaded part's record and samples in one array, and its patches.
 
@@ -117,7 +118,8 @@ def pack_parts(
     half off screen costs half the grid and one wholly off screen costs none.
 
     The texels are the records, then every part's segments, then every part's constraint
-    points (each record gives its part's ranges). Cells, clipping, patch levels and triangle
+    points, then the medial radii (R_a, R_b, 0, 0) of each segment of the parts shaded by
+    the shape-aware field (each record gives its part's ranges and field). Cells, clipping, patch levels and triangle
     counts are computed for all parts at once; only a part larger than one patch
     (``max_level`` cells) on a side is split in a Python step of its own.
     """
@@ -129,6 +131,9 @@ def pack_parts(
     con_counts = np.array([len(s.constraints) for s in samples], dtype=np.int64)
     seg_first = count * RECORD_TEXELS + np.cumsum(2 * seg_counts) - 2 * seg_counts
     con_first = count * RECORD_TEXELS + 2 * int(seg_counts.sum()) + np.cumsum(con_counts) - con_counts
+    radii = [s.radii for s in samples]
+    rad_counts = np.array([0 if r is None else len(r) for r in radii], dtype=np.int64)
+    rad_first = count * RECORD_TEXELS + 2 * int(seg_counts.sum()) + int(con_counts.sum()) + np.cumsum(rad_counts) - rad_counts
     longest = np.maximum(np.maximum(box[:, 2] - box[:, 0], box[:, 3] - box[:, 1]), 1e-6)
     cells = np.minimum(grid.cell_px, longest / grid.min_level).astype(np.float32).astype(np.float64)
     records = np.zeros((count, RECORD_TEXELS, 4), dtype=np.float64)
@@ -139,8 +144,15 @@ def pack_parts(
     records[:, 2, 3] = cells
     if fill_rules is not None:
         records[:, 3, 0] = [float(rule == "evenodd") for rule in fill_rules]
+    records[:, 3, 2] = rad_first
+    records[:, 3, 3] = [float(r is not None) for r in radii]
+    shape_aware = [r for r in radii if r is not None]
+    radii_texels = [np.zeros((int(rad_counts.sum()), 4))] if shape_aware else []
+    if shape_aware:
+        radii_texels[0][:, :2] = np.concatenate(shape_aware)
     texels = np.concatenate(
         [records.reshape(-1, 4)] + [s.segments.reshape(-1, 4) for s in samples] + [s.constraints.reshape(-1, 4) for s in samples]
+        + radii_texels
     ).astype(np.float32)
 
     visible = box.copy()
