@@ -38,6 +38,8 @@ def test_the_bake_dialog_writes_sheets_with_the_chosen_conventions(qtbot, window
         dialog.width_spin.setValue(48)
         dialog.height_spin.setValue(40)
         dialog.maps["depth"].setChecked(False)
+        dialog.maps["color"].setChecked(False)
+        dialog.engine.setCurrentIndex(dialog.engine.findData("unity"))
         dialog.green.setCurrentIndex(dialog.green.findData("down"))
         dialog.findChild(QDialogButtonBox).button(QDialogButtonBox.StandardButton.Ok).click()
         answered.append(True)
@@ -49,9 +51,11 @@ def test_the_bake_dialog_writes_sheets_with_the_chosen_conventions(qtbot, window
     tmp_path = tmp_path / "sheets"
     manifest = json.loads((tmp_path / "bunny.json").read_text(encoding="utf-8"))
     assert [d["yaw"] for d in manifest["directions"]] == [0, 90, 180, 270]
-    assert manifest["normal_map"]["green"] == "down" and set(manifest["sheets"]) == {"color", "normal"}
-    assert not (tmp_path / "bunny_depth.png").exists()
-    color = np.asarray(Image.open(tmp_path / "bunny_color.png"))
+    assert manifest["normal_map"]["green"] == "down" and set(manifest["sheets"]) == {"albedo", "normal"}
+    assert manifest["engine"] == "unity" and manifest["pivot_rule"] == "ground"  # the engine's, green chosen
+    assert manifest["pivot"] == manifest["ground"]
+    assert not (tmp_path / "bunny_depth.png").exists() and not (tmp_path / "bunny_color.png").exists()
+    color = np.asarray(Image.open(tmp_path / "bunny_albedo.png"))
     assert color.shape[:2] == (manifest["size"]["h"], manifest["size"]["w"])
     for frame in manifest["frames"]:
         cell = color[frame["y"]:frame["y"] + frame["h"], frame["x"]:frame["x"] + frame["w"]]
@@ -63,7 +67,7 @@ def test_a_cancelled_bake_writes_nothing(qtbot, window, tmp_path, monkeypatch):
     shown: list[int] = []
 
     class CancelAtSecondCell(QProgressDialog):
-        def setValue(self, value: int) -> None:  # noqa: N802
+        def setValue(self, value: int) -> None:
             super().setValue(value)
             shown.append(value)
             if value >= 2:
@@ -102,13 +106,13 @@ def test_a_png_export_shows_its_progress_by_batches_then_a_busy_dialog_while_wri
     steps: list[tuple[int, int]] = []
 
     class Recording(QProgressDialog):
-        def setLabelText(self, text: str) -> None:  # noqa: N802
+        def setLabelText(self, text: str) -> None:
             super().setLabelText(text)
             labels.append(text)
             assert self.isVisible()
 
     class Counting(QProgressDialog):
-        def setValue(self, value: int) -> None:  # noqa: N802
+        def setValue(self, value: int) -> None:
             super().setValue(value)
             steps.append((value, self.maximum()))
 
@@ -133,7 +137,7 @@ def test_a_cancelled_png_export_writes_nothing_and_keeps_the_old_file(qtbot, win
     shown: list[int] = []
 
     class CancelAtSecondStep(QProgressDialog):
-        def setValue(self, value: int) -> None:  # noqa: N802
+        def setValue(self, value: int) -> None:
             super().setValue(value)
             shown.append(value)
             if value >= 2:
@@ -160,7 +164,7 @@ def test_the_png_and_turntable_dialogs_ask_file_and_size_and_report_a_cancel(qtb
     assert Image.open(target).size == (64, 48)
 
     class CancelAtOnce(QProgressDialog):
-        def setValue(self, value: int) -> None:  # noqa: N802
+        def setValue(self, value: int) -> None:
             super().setValue(value)
             if value >= 1:
                 self.cancel()

@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 from PIL import Image
 from PyQt6.QtCore import QPoint, Qt
+from PyQt6.QtGui import QImage
 from PyQt6.QtWidgets import QProgressDialog
 
 from s25d.errors import S25DError
 from s25d.ui import long_work
 from s25d.ui.exports import parse_size
-from ui_gestures import LEFT, draw_square, drag
+from ui_gestures import LEFT, drag, draw_square
 
 pytestmark = pytest.mark.ui
 
@@ -104,7 +105,7 @@ def test_turntable_shows_progress_and_can_be_cancelled(qtbot, window, tmp_path, 
     shown: list[int] = []
 
     class CancelAtThirdFrame(QProgressDialog):
-        def setValue(self, value: int) -> None:  # noqa: N802
+        def setValue(self, value: int) -> None:
             super().setValue(value)
             shown.append(value)
             if value >= 3:
@@ -143,15 +144,15 @@ def test_export_normal_map_encodes_the_normal_field(qtbot, window, tmp_path):
 def test_properties_depth_in_this_key_view_or_auto(qtbot, window):
     draw_square(qtbot, window, SQUARE)
     dock = window.properties_dock
-    assert dock.depth.text() == "auto" and dock.depth.isEnabled()
-    dock.depth.setValue(12.5)
-    dock.depth.editingFinished.emit()
+    assert dock.depth_field.text() == "auto" and dock.depth_field.isEnabled()
+    dock.depth_field.setValue(12.5)
+    dock.depth_field.editingFinished.emit()
     assert window.editor.doc.parts[0].views["front"].depth == 12.5
-    dock.depth.setValue(dock.depth.minimum())
-    dock.depth.editingFinished.emit()
+    dock.depth_field.setValue(dock.depth_field.minimum())
+    dock.depth_field.editingFinished.emit()
     assert window.editor.doc.parts[0].views["front"].depth is None
     window.editor.set_orientation(10.0, 10.0)
-    assert not dock.depth.isEnabled()  # depth is set per key view
+    assert not dock.depth_field.isEnabled()  # depth is set per key view
 
 
 def test_dragging_a_part_in_the_tree_reorders_it(qtbot, window):
@@ -168,3 +169,58 @@ def test_dragging_a_part_in_the_tree_reorders_it(qtbot, window):
     assert [p.id for p in window.editor.doc.parts] == [b, a, c]
     window.undo_action.trigger()
     assert [p.id for p in window.editor.doc.parts] == [b, c, a]
+
+
+def test_properties_normal_field_is_one_undo_step_per_choice(qtbot, window):
+    draw_square(qtbot, window, SQUARE)
+    draw_square(qtbot, window, [QPoint(p.x() + 250, p.y()) for p in SQUARE])
+    window.editor.select([p.id for p in window.editor.doc.parts])
+    combo = window.properties_dock.field_combo
+    assert combo.currentText() == "paper" and combo.isEnabled()
+    steps = window.editor.stack.count()
+    combo.setFocus()
+    qtbot.keyClick(combo, Qt.Key.Key_Down)
+    assert [p.normal_field for p in window.editor.doc.parts] == ["shape-aware", "shape-aware"]
+    assert window.editor.stack.count() == steps + 1
+    window.undo_action.trigger()
+    assert [p.normal_field for p in window.editor.doc.parts] == ["paper", "paper"]
+    assert combo.currentText() == "paper"
+    window.redo_action.trigger()
+    assert combo.currentText() == "shape-aware"
+
+
+def test_the_lights_dock_toggles_shadows_in_one_undo_step(qtbot, window):
+    dock = window.lights_dock
+    assert not window.editor.doc.lights[0].cast_shadows and not dock.softness.isEnabled()
+    qtbot.mouseClick(dock.shadows, LEFT)
+    assert window.editor.doc.lights[0].cast_shadows and dock.softness.isEnabled()
+    assert window.editor.stack.count() == 1
+    dock.softness.setValue(0.8)
+    dock.softness.editingFinished.emit()
+    assert window.editor.doc.lights[0].shadow_softness == 0.8
+    window.undo_action.trigger()
+    assert window.editor.doc.lights[0].shadow_softness == 0.3 and window.editor.doc.lights[0].cast_shadows
+    window.undo_action.trigger()
+    assert not window.editor.doc.lights[0].cast_shadows and not dock.shadows.isChecked()
+
+
+def test_the_viewport_shows_the_shadows_the_lights_dock_turns_on(qtbot, window):
+    """As a user sees it: the bunny in the editor, its key light toggled to cast shadows."""
+    assert window.files.open(ROOT / "samples" / "bunny.s25d")
+    window.editor.set_orientation(0.0, 30.0)
+
+    def shown() -> np.ndarray:
+        image = window.viewport.grabFramebuffer().convertToFormat(QImage.Format.Format_RGB32)
+        width, height = image.width(), image.height()
+        data = np.frombuffer(image.constBits().asstring(image.sizeInBytes()), np.uint8)
+        return data.reshape(height, image.bytesPerLine() // 4, 4)[:, :width, :3].astype(np.int16)
+
+    before = shown()
+    qtbot.mouseClick(window.lights_dock.shadows, LEFT)
+    assert window.editor.doc.lights[0].cast_shadows
+    after = shown()
+    darker = (before - after).max(axis=-1)
+    assert (darker > 20).sum() > 200, "some of the bunny is in shadow in the viewport"
+    assert (after - before).max(axis=-1).mean() < 1.0, "shadows take light away (the odd edge pixel aside)"
+    window.undo_action.trigger()
+    assert np.array_equal(shown(), before), "undo takes the shadows away again"

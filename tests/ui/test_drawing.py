@@ -129,7 +129,7 @@ def test_editing_between_key_views_adds_a_key_view_there(qtbot, window):
     assert here is not None and (here.pitch, here.yaw) == (20.0, 30.0)
     assert here.id in window.editor.doc.parts[0].views
     window.undo_action.trigger()
-    assert window.editor.doc.parts == [] and len(window.editor.doc.key_views) == 3
+    assert window.editor.doc.parts == [] and len(window.editor.doc.key_views) == 1
 
 
 def test_shading_constraint_stroke_inside_the_selected_part(qtbot, window):
@@ -155,13 +155,13 @@ def test_moving_between_key_views_is_one_step_with_the_new_key_view(qtbot, windo
     assert here is not None and here.yaw == 20.0
     assert window.editor.stack.count() == 2  # draw, then (add key view + move)
     window.undo_action.trigger()
-    assert len(window.editor.doc.key_views) == 3
+    assert len(window.editor.doc.key_views) == 1
     window.editor.set_orientation(0.0, 20.0)
     qtbot.mousePress(window.viewport, LEFT, NO_MODS, start)
     qtbot.mouseMove(window.viewport, start + QPoint(0, 30))
     qtbot.keyClick(window.viewport, Qt.Key.Key_Escape)
     qtbot.mouseRelease(window.viewport, LEFT, NO_MODS, start + QPoint(0, 30))
-    assert len(window.editor.doc.key_views) == 3 and window.editor.stack.count() == 1
+    assert len(window.editor.doc.key_views) == 1 and window.editor.stack.count() == 1
 
 
 def test_moving_several_parts_is_one_step(qtbot, window):
@@ -189,7 +189,7 @@ def test_a_key_view_made_from_an_in_between_holds_smooth_curves_close_to_it(qtbo
 
     from s25d.model.geometry import flatten_path
     from s25d.model.interpolate import interpolate_view
-    from s25d.ui.editor_state import MAX_POINTS_FROM_INTERPOLATION
+    from s25d.ui.curves import MAX_POINTS_FROM_INTERPOLATION
 
     assert window.files.open(Path(__file__).resolve().parents[2] / "samples" / "bunny.s25d")
     editor = window.editor

@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import pytest
 from PyQt6.QtCore import QPoint, Qt
+from test_material_library import SQUARE, library_item
 
 from ui_gestures import LEFT, NO_MODS, draw_square, move_holding
-from test_material_library import SQUARE, library_item
 
 pytestmark = pytest.mark.ui
 

@@ -24,7 +24,7 @@ Answer = QMessageBox.StandardButton
 def answer_questions(monkeypatch, answer: QMessageBox.StandardButton) -> list[str]:
     asked: list[str] = []
 
-    def question(parent, title, text, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003
+    def question(parent, title, text, *args, **kwargs):
         asked.append(text)
         return answer
 
@@ -158,3 +158,38 @@ def test_an_unexpected_error_is_reported_in_one_line_and_autosaves(qtbot, window
     assert len(shown) == 1 and "ValueError: bad thing." in shown[0] and "autosaved" in shown[0]
     assert window.files.recovery_file.exists()
     assert "Traceback" in capsys.readouterr().err
+
+
+def test_the_recovery_folder_follows_s25d_data_dir(monkeypatch, tmp_path):
+    from s25d.effects.library import materials_dir
+    from s25d.ui.files import default_recovery_dir
+
+    monkeypatch.setenv("S25D_DATA_DIR", str(tmp_path / "data"))
+    assert default_recovery_dir() == tmp_path / "data" / "recovery"
+    assert default_recovery_dir().parent == materials_dir().parent, "beside the material library"
+    monkeypatch.delenv("S25D_DATA_DIR")
+    assert default_recovery_dir().parent == materials_dir().parent and default_recovery_dir().parent.name == "s25d"
+
+
+def test_file_import_svg_layers_makes_a_new_unsaved_model(qtbot, window, monkeypatch):
+    layers = Path(__file__).resolve().parents[1] / "fixtures" / "inkscape" / "cat-layers.svg"
+    menu = next(action.menu() for action in window.menuBar().actions() if action.text() == "&File")
+    item = next(action for action in menu.actions() if action.text() == "Import SVG &layers as a new model…")
+    monkeypatch.setattr(QFileDialog, "getOpenFileName", staticmethod(lambda *args, **kwargs: (str(layers), "")))
+    item.trigger()
+    doc = window.editor.doc
+    assert [(kv.name, kv.pitch, kv.yaw) for kv in doc.key_views] == [("front", 0, 0), ("side", 0, 90), ("top", 90, 0)]
+    assert set(doc.part("head").views) == {"front", "side", "top"}
+    assert window.editor.modified and window.editor.path is None
+    assert window.status_label.text().startswith("Imported cat-layers.svg: 3 key views, 9 parts; unmatched in front")
+
+
+def test_file_import_svg_layers_reports_a_bad_file_and_keeps_the_model(qtbot, window, monkeypatch, tmp_path):
+    flat = tmp_path / "flat.svg"
+    flat.write_text('<svg xmlns="http://www.w3.org/2000/svg"><circle r="3"/></svg>', encoding="utf-8")
+    warned: list[str] = []
+    monkeypatch.setattr(QMessageBox, "warning", staticmethod(lambda parent, title, text, *a: warned.append(text)))
+    before = window.editor.doc
+    assert not window.files.import_layers(flat, ask=False)
+    assert window.editor.doc is before and warned == [f"{flat}: no visible top-level layers (one layer per key view, "
+                                                      "labelled front, side...)"]

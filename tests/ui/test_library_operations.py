@@ -4,7 +4,6 @@ from __future__ import annotations
 import pytest
 from PyQt6.QtCore import Qt
 from PyQt6.QtWidgets import QFileDialog, QInputDialog, QMessageBox
-
 from test_material_library import library_item
 
 pytestmark = pytest.mark.ui
@@ -61,7 +60,7 @@ def test_rename_save_export_import_and_delete_a_user_material(qtbot, library, mo
 
     asked: list[str] = []
 
-    def refuse(parent, title, text, *args):  # noqa: ANN001, ANN202
+    def refuse(parent, title, text, *args):
         asked.append(text)
         return QMessageBox.StandardButton.Cancel
 

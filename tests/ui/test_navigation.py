@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from PyQt6.QtCore import QPoint, Qt
 
+from s25d.ui.docks.key_views import add_preset_view
 from s25d.ui.geometry import orientation_facing, view_rotation
 from ui_gestures import LEFT, NO_MODS, drag
 
@@ -33,7 +34,6 @@ def test_view_cube_clicks_snap_to_faces_edges_and_corners(qtbot, window):
     assert (window.editor.pitch, window.editor.yaw) == pytest.approx((45.0, 0.0))  # the top edge of Front
     qtbot.mouseClick(viewport, LEFT, NO_MODS, cube_point(viewport, (0, 1, 0)))
     assert window.editor.pitch == pytest.approx(90.0)  # the Top face, now facing the viewer
-    assert window.editor.key_view_here().id == "top"
     window.editor.set_orientation(30.0, -40.0)
     qtbot.mouseClick(viewport, LEFT, NO_MODS, cube_point(viewport, (1, 1, 1)))
     assert (window.editor.pitch, window.editor.yaw) == pytest.approx((35.2644, -45.0), abs=1e-3)
@@ -162,7 +162,7 @@ def test_cube_faces_are_named_from_the_viewer_side(qtbot, window):
     editor.set_orientation(20.0, -30.0)
     qtbot.mouseClick(viewport, LEFT, NO_MODS, cube_point(viewport, (1, 0, 0)))  # the face to the viewer's right
     assert "Right face" in viewport.caption()
-    editor.set_orientation(0.0, 90.0)
+    add_preset_view(editor, "left", "Left side", 0.0, 90.0)
     assert "Left face" in viewport.caption() and editor.key_view_here().name == "Left side"
 
 
@@ -217,3 +217,27 @@ def test_painted_rects_cover_every_painted_pixel_once():
     painted = np.array([[image.pixelColor(x, y).alpha() > 0 for x in range(203)] for y in range(150)])
     assert covered.max() == 1 and not (painted & (covered == 0)).any()
     assert covered.sum() < 0.6 * covered.size  # the ellipse's empty middle is left out
+
+
+def test_a_model_opened_before_the_window_is_shown_is_framed_once_it_is(qtbot, tmp_path, monkeypatch):
+    """Replacing the document of a window not shown yet (no size) must neither divide by its
+    zero size nor leave the model framed for it: once shown, the model fills the view."""
+    from PyQt6.QtCore import QSettings
+
+    from s25d.io.archive import load_document
+    from s25d.resources import sample
+    from s25d.ui.main_window import MainWindow
+
+    monkeypatch.setenv("S25D_DATA_DIR", str(tmp_path / "data"))
+    window = MainWindow(QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat), tmp_path / "recovery")
+    qtbot.addWidget(window)
+    window.editor.replace_document(load_document(sample("bunny.s25d")), None)
+    window.resize(1000, 700)
+    window.show()
+    qtbot.waitExposed(window)
+    qtbot.waitUntil(lambda: window.viewport.frames_drawn > 0, timeout=10000)
+    shown = np.vstack([np.vstack(o.polylines) for o in window.viewport.outlines()])
+    pixels = window.viewport.camera.to_screen(shown)
+    span = pixels.max(axis=0) - pixels.min(axis=0)
+    assert span.max() > 0.5 * min(window.viewport.width(), window.viewport.height()), span
+    window.editor.stack.setClean()

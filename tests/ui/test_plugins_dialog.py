@@ -30,7 +30,7 @@ class BadGLSL:
 
 @pytest.fixture
 def broken_window(make_window, monkeypatch):
-    plugins = [("acme-raising", Raising()), ("acme-typo", BadGLSL())]
+    plugins = [("acme-raising", Raising()), ("acme", BadGLSL())]
     monkeypatch.setattr("s25d.ui.main_window.load_effects", lambda: load_effects(disable="third-party", plugins=plugins))
     return make_window()
 
@@ -57,7 +57,7 @@ def test_a_plugin_that_failed_and_an_effect_that_does_not_compile_are_shown(qtbo
     assert effects["acme.typo"][4].startswith("disabled: ") and "p_gian" in effects["acme.typo"][4]
     assert effects["s25d.phong"][4] == "ok"
     assert "no licence file" in plugins["acme-raising"][4]
-    assert plugins["acme-typo"][4] == "ok"  # the plugin loaded; its effect is what failed
+    assert plugins["acme"][4] == "ok"  # the plugin loaded; its effect is what failed
     assert "2 problems" in dialog.summary.text()
     dialog.close()
 

@@ -3,12 +3,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import BUNNY
 from PyQt6.QtCore import QPoint
 
 from s25d.io.archive import load_document
 from s25d.ui.scene import interpolated_outlines
 from ui_gestures import click_tool, drag
-from conftest import BUNNY
 
 pytestmark = pytest.mark.ui
 

@@ -24,24 +24,28 @@ def configure_qt_gl() -> None:
     QSurfaceFormat.setDefaultFormat(fmt)
 
 
-def run_editor(path: str | None = None) -> int:
-    """Open the editor window (on ``path`` if given) and run the event loop."""
+def run_editor(path: str | None = None, orientation: tuple[float, float] | None = None) -> int:
+    """Open the editor window (on ``path`` if given, turned to ``orientation`` = (pitch, yaw)
+    degrees if given) and run the event loop."""
     configure_qt_gl()
+    from PyQt6.QtCore import QCoreApplication
     from PyQt6.QtWidgets import QApplication
 
     from s25d.ui.main_window import MainWindow
 
-    app = QApplication.instance() or QApplication(sys.argv[:1])
+    app: QCoreApplication = QApplication.instance() or QApplication(sys.argv[:1])
     app.setApplicationName("s25d")
     app.setOrganizationName("s25d")
     window = MainWindow()
     sys.excepthook = error_hook(window)
     window.show()
     window.start(path)
+    if orientation is not None:
+        window.editor.set_orientation(*orientation)
     return app.exec()
 
 
-def error_hook(window):  # noqa: ANN001, ANN201 - a MainWindow in, a sys.excepthook out
+def error_hook(window):
     """An excepthook that keeps the editor alive after a bug: autosave, one line to the user.
 
     Without it PyQt aborts the process on an exception in a slot or a virtual method, and the

@@ -1,13 +1,14 @@
 """File ▸ Export ▸ Sprite sheets: the options of ``s25d bake`` as a dialog.
 
 Directions (yaws round the circle, pitches), animation frames, cell size, which maps
-(colour, normal, depth), and the conventions engines disagree on (normal map green up for
-OpenGL/Godot or down for DirectX/Unreal, normals in view or model space, padding with
-extrusion, power-of-two sheets). The values are a ``BakeOptions``; the bake itself runs
+(colour, unlit albedo, normal, depth), the game engine whose conventions to follow, and those
+conventions one by one where the engine's are not wanted (normal map green, colour space,
+pivot), normals in view or model space, padding with extrusion, power-of-two sheets. The values are a ``BakeOptions``; the bake itself runs
 in ``ExportActions.bake`` under a progress dialog with Cancel.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 from PyQt6.QtWidgets import (
@@ -28,9 +29,20 @@ from PyQt6.QtWidgets import (
 from s25d.errors import S25DError
 from s25d.export.bake import ALL_MAPS, BakeOptions
 
-GREEN_CHOICES = [("up", "Green up (OpenGL, Godot, Unity)"), ("down", "Green down (DirectX, Unreal)")]
+ENGINE_CHOICES = [("generic", "Generic"), ("godot3", "Godot 3"), ("godot4", "Godot 4"), ("unity", "Unity")]
+GREEN_CHOICES = [(None, "As the engine wants"), ("up", "Green up (OpenGL: Godot 4, Unity)"),
+                 ("down", "Green down (DirectX, Unreal, Godot 3's 2D lights)")]
+COLOR_SPACE_CHOICES = [(None, "As the engine wants"), ("srgb", "sRGB"), ("linear", "Linear")]
+PIVOT_CHOICES = [(None, "As the engine wants"), ("origin", "Model origin"), ("ground", "Ground under the origin"),
+                 ("centre", "Centre of the sprite")]
 SPACE_CHOICES = [("view", "View space (usual for sprites)"), ("model", "Model space")]
-MAP_LABELS = {"color": "Colour", "normal": "Normal map", "depth": "Depth map"}
+MAP_LABELS = {"color": "Colour (lit)", "albedo": "Albedo (unlit)", "normal": "Normal map", "depth": "Depth map"}
+MAP_TIPS = {
+    "color": "The model shaded by its materials: for sprites shown as they are (pre-lit)",
+    "albedo": "Each part's base colour, unlit: for an engine that lights the sprite with its normal map",
+    "normal": "The normal field, for an engine's 2D lights",
+    "depth": "Per-pixel depth, near white: for shadows, parallax or sorting",
+}
 
 
 def parse_pitches(text: str) -> tuple[float, ...]:
@@ -58,7 +70,7 @@ class BakeDialog(QDialog):
         folder_row.addWidget(self.folder_edit, 1)
         folder_row.addWidget(browse)
         self.name_edit = QLineEdit(name)
-        self.name_edit.setToolTip("Files are NAME_color.png, NAME_normal.png, NAME_depth.png and NAME.json")
+        self.name_edit.setToolTip("Files are NAME_color.png, NAME_albedo.png, NAME_normal.png, NAME_depth.png and NAME.json")
         self.yaws = self._spin(1, 360, 8, "How many directions round the model (8: every 45°)")
         self.yaw_offset = self._double(-360.0, 360.0, 0.0, "The yaw of the first direction, in degrees")
         self.pitches = QLineEdit("0")
@@ -75,9 +87,13 @@ class BakeDialog(QDialog):
         for kind in ALL_MAPS:
             box = QCheckBox(MAP_LABELS[kind])
             box.setChecked(True)
+            box.setToolTip(MAP_TIPS[kind])
             self.maps[kind] = box
             maps_row.addWidget(box)
+        self.engine = self._combo(ENGINE_CHOICES, "The engine whose normal-map green, colour space and pivot the sheets follow")
         self.green = self._combo(GREEN_CHOICES, "Engines disagree on the normal map's green channel")
+        self.color_space = self._combo(COLOR_SPACE_CHOICES, "How the colour and albedo sheets store colours")
+        self.pivot = self._combo(PIVOT_CHOICES, "The manifest's pivot, in whole pixels")
         self.space = self._combo(SPACE_CHOICES, "View space: lights move with the screen; model space: normals turn with the model")
         self.padding = self._spin(0, 64, 2, "Gutter between cells, so atlas filtering does not bleed")
         self.extrude = QCheckBox("Extrude edge pixels into the gutter")
@@ -93,7 +109,10 @@ class BakeDialog(QDialog):
         form.addRow("Frame rate", self.fps)
         form.addRow("Cell size", size_row)
         form.addRow("Maps", maps_row)
+        form.addRow("Engine", self.engine)
         form.addRow("Normal map", self.green)
+        form.addRow("Colour space", self.color_space)
+        form.addRow("Pivot", self.pivot)
         form.addRow("Normals in", self.space)
         form.addRow("Padding", self.padding)
         form.addRow("", self.extrude)
@@ -121,7 +140,7 @@ class BakeDialog(QDialog):
         return spin
 
     @staticmethod
-    def _combo(choices: list[tuple[str, str]], tip: str) -> QComboBox:
+    def _combo(choices: Sequence[tuple[str | None, str]], tip: str) -> QComboBox:
         combo = QComboBox()
         for value, label in choices:
             combo.addItem(label, value)
@@ -149,13 +168,14 @@ class BakeDialog(QDialog):
         """The answers as bake options (S25DError naming the field when one is wrong)."""
         maps = tuple(kind for kind in ALL_MAPS if self.maps[kind].isChecked())
         if not maps:
-            raise S25DError("maps: tick at least one of colour, normal map, depth map")
+            raise S25DError("maps: tick at least one of colour, albedo, normal map, depth map")
         options = BakeOptions(
             yaws=self.yaws.value(), yaw_offset=self.yaw_offset.value(), pitches=parse_pitches(self.pitches.text()),
             frames=self.frames.value(), fps=self.fps.value(), width=self.width_spin.value(),
             height=self.height_spin.value(), padding=self.padding.value(), extrude=self.extrude.isChecked(),
             power_of_two=self.power_of_two.isChecked(), normal_space=self.space.currentData(),
-            normal_green=self.green.currentData(), maps=maps,
+            normal_green=self.green.currentData(), maps=maps, engine=self.engine.currentData(),
+            color_space=self.color_space.currentData(), pivot=self.pivot.currentData(),
         )
         options.check()
         return options

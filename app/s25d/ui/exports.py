@@ -12,14 +12,23 @@ import copy
 import os
 import re
 from pathlib import Path
+from typing import TYPE_CHECKING
 
+import numpy as np
 from PyQt6.QtCore import QCoreApplication, Qt
-from PyQt6.QtWidgets import QDialog, QFileDialog, QInputDialog, QMainWindow, QMenu, QMessageBox, QProgressDialog
+from PyQt6.QtWidgets import QDialog, QFileDialog, QInputDialog, QMenu, QMessageBox, QProgressDialog
 
 from s25d.commands.operations import Command, Compound, InsertItem, PutEntry
 from s25d.errors import S25DError
+from s25d.model.ids import unique_id
 from s25d.ui.editor_state import Editor
-from s25d.ui.long_work import Cancelled, run_with_progress
+from s25d.ui.long_work import Cancelled, ProgressFn, run_with_progress
+
+if TYPE_CHECKING:
+    from s25d.export.bake import BakeOptions
+    from s25d.render.renderer import Mode as ImageMode
+    from s25d.ui.main_window import MainWindow
+    from s25d.ui.viewport import Viewport
 
 SIZE_PATTERN = re.compile(r"^\s*(\d+)\s*[x×, ]\s*(\d+)\s*$")
 MAX_EXPORT_SIDE = 16384
@@ -40,7 +49,7 @@ def parse_size(text: str) -> tuple[int, int]:
 class ExportActions:
     """The import and export commands of one window."""
 
-    def __init__(self, window: QMainWindow, editor: Editor, viewport) -> None:  # noqa: ANN001
+    def __init__(self, window: MainWindow, editor: Editor, viewport: Viewport) -> None:
         self.window = window
         self.editor = editor
         self.viewport = viewport
@@ -50,12 +59,13 @@ class ExportActions:
 
     def add_to_menu(self, menu: QMenu) -> None:
         menu.addAction("&Import SVG as key view…", self.import_svg_dialog)
+        menu.addAction("Import SVG &layers as a new model…", self.window.files.import_layers_dialog)
         export = menu.addMenu("&Export")
         export.addAction("&PNG image…", lambda: self.export_png_dialog("color"))
         export.addAction("&SVG of the current view…", self.export_svg_dialog)
         export.addAction("&Normal map…", lambda: self.export_png_dialog("normals"))
         export.addAction("&Turntable…", self.export_turntable_dialog)
-        export.addAction("Sprite s&heets (colour, normal, depth)…", self.bake_dialog)
+        export.addAction("Sprite s&heets (colour, albedo, normal, depth)…", self.bake_dialog)
 
     def _fail(self, error: Exception) -> None:
         QMessageBox.warning(self.window, "s25d", str(error).splitlines()[0])
@@ -68,9 +78,10 @@ class ExportActions:
     def import_svg(self, path: Path) -> bool:
         """Make the drawing the key view at the current orientation (one step).
 
-        A shape whose id is a part's id becomes that part's drawing in this view (ids survive
-        SVG export and import, so a view can be exported, redrawn elsewhere and brought
-        back); any other shape becomes a new part.
+        A shape whose name (label, data-name or an id that is not generated) is a part's id
+        becomes that part's drawing in this view (export-svg labels each path with its part's
+        id, so a view can be exported, redrawn elsewhere and brought back); any other shape
+        becomes a new part.
         """
         from s25d.io.svg_import import import_svg_views
 
@@ -84,14 +95,18 @@ class ExportActions:
 
         def make(view_id: str) -> Command:
             commands: list[Command] = []
+            taken = set(existing)
             for part in imported.parts:
                 if source_view not in part.views:
                     continue
                 drawing = part.views[source_view]
-                if part.id in existing:
+                named = not drawing.extras.get("svg", {}).get("unnamed", False)
+                if part.id in existing and named:
                     commands.append(PutEntry(("parts", part.id, "views"), view_id, drawing, "Import SVG"))
                     continue
                 new = copy.deepcopy(part)
+                new.id = unique_id(part.id, taken)  # an unnamed shape never takes over a part
+                taken.add(new.id)
                 new.views = {view_id: drawing}
                 commands.append(InsertItem(("parts",), new, label="Import SVG"))
             return Compound(commands, label=f"Import {path.name}")
@@ -109,7 +124,7 @@ class ExportActions:
         self.last_size = text
         return size
 
-    def _sized_export_dialog(self, title: str, filters: str, cancelled: str, export) -> bool:  # noqa: ANN001
+    def _sized_export_dialog(self, title: str, filters: str, cancelled: str, export) -> bool:
         """Ask for a file and an image size, then run ``export(path, size)``; Cancel and errors
         end in the status bar and a one-line message, nothing raised to the caller."""
         path, _ = QFileDialog.getSaveFileName(self.window, title, "", filters)
@@ -128,26 +143,26 @@ class ExportActions:
             return False
         return True
 
-    def export_png_dialog(self, mode: str) -> bool:
+    def export_png_dialog(self, mode: ImageMode) -> bool:
         title = "Export normal map" if mode == "normals" else "Export PNG"
         return self._sized_export_dialog(title, "PNG images (*.png)", "Export cancelled: nothing written",
                                          lambda path, size: self.export_png(path, size, mode))
 
-    def export_png(self, path: Path, size: tuple[int, int], mode: str = "color") -> None:
+    def export_png(self, path: Path, size: tuple[int, int], mode: ImageMode = "color") -> None:
         """Render the model at the current orientation into a PNG of ``size``, under a progress
         dialog (a step per batch of parts) whose Cancel stops it: Cancelled, nothing written. The
         file is written beside the old one and moved over it, so a failure leaves the old one."""
         from PIL import Image
 
-        from s25d.render.renderer import RenderCancelled, render_image
+        from s25d.render.renderer import RenderCancelled
 
         what = "normal map" if mode == "normals" else "image"
         doc = copy.deepcopy(self.editor.doc)
         pitch, yaw = self.editor.pitch, self.editor.yaw
 
-        def work(progress):  # noqa: ANN001, ANN202 - long_work.ProgressFn
+        def work(progress: ProgressFn) -> np.ndarray | None:
             try:
-                return render_image(doc, pitch, yaw, size[0], size[1], mode=mode, progress=progress)
+                return self.window.offscreen.image(doc, pitch, yaw, size[0], size[1], mode=mode, progress=progress)
             except RenderCancelled:
                 return None
 
@@ -229,7 +244,7 @@ class ExportActions:
             return True
         return False
 
-    def bake(self, folder: Path, name: str, options) -> dict[str, Path]:  # noqa: ANN001 - BakeOptions
+    def bake(self, folder: Path, name: str, options: BakeOptions) -> dict[str, Path]:
         """Write ``name``'s sheets and manifest into ``folder``; returns the files (Cancelled on Cancel)."""
         from s25d.export.bake import bake_document
 
@@ -239,6 +254,7 @@ class ExportActions:
         )
         if result.cancelled:
             raise Cancelled("bake")
+        assert result.manifest_path is not None, "a bake that was not cancelled writes its manifest"
         files = {**result.sheets, "manifest": result.manifest_path}
         self.window.statusBar().showMessage(f"Baked {len(result.sheets)} sheets into {folder}", 5000)
         return files

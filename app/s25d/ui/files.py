@@ -12,35 +12,47 @@ import json
 import time
 from pathlib import Path
 
-from PyQt6.QtCore import QObject, QSettings, QStandardPaths, QTimer, pyqtSignal
+from PyQt6.QtCore import QObject, QSettings, QTimer
 from PyQt6.QtWidgets import QFileDialog, QMessageBox, QWidget
 
+from s25d.effects.library import data_dir
 from s25d.effects.params import material_messages
 from s25d.errors import S25DError
-from s25d.io.archive import load_document, save_document
+from s25d.io.archive import load_document, remove_stale_temporaries, save_document, write_atomically
 from s25d.model.document import Document
+from s25d.model.interpolate import interpolator_for
+from s25d.model.prepared import PreparationCancelled
 from s25d.ui.editor_state import Editor, new_document
+from s25d.ui.long_work import Cancelled, run_in_background, run_with_progress
+from s25d.ui.offscreen import OffscreenRenderer
+from s25d.ui.signals import signal
 
 AUTOSAVE_INTERVAL_MS = 60_000
+LARGE_MODEL_PARTS = 150
+"""From this many parts, opening prepares the model under a progress window (about a second)."""
 MAX_RECENT = 8
 MODEL_FILTER = "s25d models (*.s25d)"
+SVG_FILTER = "SVG drawings (*.svg)"
 RECOVERY_NAME = "autosave.s25d"
 
 
 def default_recovery_dir() -> Path:
-    base = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation)
-    return Path(base or Path.home() / ".s25d") / "recovery"
+    """``recovery/`` in s25d's data folder, beside the material library: ``S25D_DATA_DIR``
+    moves both (``~/.local/share/s25d`` on Linux without it)."""
+    return data_dir() / "recovery"
 
 
 class FileController(QObject):
     """Files of one editor window: the commands of the File menu and the recovery file."""
 
-    recentChanged = pyqtSignal()
-    message = pyqtSignal(str)
+    recentChanged = signal()
+    message = signal(str)
 
-    def __init__(self, window: QWidget, editor: Editor, settings: QSettings, recovery_dir: Path | None = None) -> None:
-        super().__init__(window)
+    def __init__(self, window: QWidget, editor: Editor, settings: QSettings, offscreen: OffscreenRenderer,
+                 recovery_dir: Path | None = None) -> None:
+        super().__init__(window)  # type: ignore[arg-type]  # PyQt6 6.12's stub types parent as Self
         self.window = window
+        self.offscreen = offscreen  # the window's headless renderer (thumbnails)
         self.editor = editor
         self.settings = settings
         self.recovery_dir = recovery_dir or default_recovery_dir()
@@ -55,9 +67,8 @@ class FileController(QObject):
         from PIL import Image
 
         from s25d.io.limits import THUMBNAIL_SIZE
-        from s25d.render.renderer import render_image
 
-        image = render_image(doc, self.editor.pitch, self.editor.yaw, THUMBNAIL_SIZE, THUMBNAIL_SIZE)
+        image = self.offscreen.image(doc, self.editor.pitch, self.editor.yaw, THUMBNAIL_SIZE, THUMBNAIL_SIZE)
         buffer = io.BytesIO()
         Image.fromarray(image, "RGBA").save(buffer, "PNG")
         return buffer.getvalue()
@@ -105,10 +116,13 @@ class FileController(QObject):
         """Open ``path``; a bad file is reported in one line and the current document kept."""
         if ask and not self.maybe_save():
             return False
+        remove_stale_temporaries(path)  # what a save killed midway left beside it
         try:
-            doc = load_document(path)
+            doc = run_in_background(self.window, f"Opening {Path(path).name}…", lambda: load_document(path))
         except S25DError as error:
             QMessageBox.warning(self.window, "s25d", str(error).splitlines()[0])
+            return False
+        if not self.prepare_for_editing(doc):
             return False
         self.editor.replace_document(doc, Path(path))
         self._remember(Path(path))
@@ -117,6 +131,50 @@ class FileController(QObject):
         warnings = material_messages(doc, effects.get, Path(path).name) if effects is not None else []
         more = f" (and {len(warnings) - 1} more)" if len(warnings) > 1 else ""
         self.message.emit(f"Opened {path}" + (f"; warning: {warnings[0]}{more}" if warnings else ""))
+        return True
+
+    def prepare_for_editing(self, doc: Document) -> bool:
+        """Preprocess a large model for interpolation under a progress window, so the window
+        never freezes for seconds at its first frame; False when the user cancelled."""
+        if len(doc.parts) < LARGE_MODEL_PARTS:
+            return True
+        try:
+            run_with_progress(self.window, f"Preparing {len(doc.parts)} parts…",
+                              lambda progress: interpolator_for(doc).prepare(progress))
+        except (Cancelled, PreparationCancelled):
+            self.message.emit("Opening cancelled")
+            return False
+        return True
+
+    def import_layers_dialog(self) -> bool:
+        folder = str(self.editor.path.parent) if self.editor.path else ""
+        path, _ = QFileDialog.getOpenFileName(self.window, "Import SVG layers as a new model", folder, SVG_FILTER)
+        return bool(path) and self.import_layers(Path(path))
+
+    def import_layers(self, path: Path, ask: bool = True) -> bool:
+        """A new, unsaved model from one SVG whose top-level layers are the key views (as
+        ``s25d import-svg --layers``); a file that cannot be imported is one line, and the
+        current model stays."""
+        from s25d.io.svg_import import import_svg_layers
+        from s25d.io.svg_report import anchor_warnings, matching_lines
+
+        if ask and not self.maybe_save():
+            return False
+        try:
+            doc = import_svg_layers(path)
+        except S25DError as error:
+            QMessageBox.warning(self.window, "s25d", str(error).splitlines()[0])
+            return False
+        doc.name = doc.name or Path(path).stem
+        if not self.prepare_for_editing(doc):
+            return False
+        self.editor.replace_document(doc, None)
+        self.editor.stack.resetClean()  # imported, not saved yet
+        unmatched = [line for line in matching_lines(doc) if line.startswith("unmatched")]
+        warnings = anchor_warnings(doc)
+        summary = f"Imported {Path(path).name}: {len(doc.key_views)} key views, {len(doc.parts)} parts"
+        details = "; ".join(unmatched[:1] + warnings[:1])
+        self.message.emit(summary + (f"; {details}" if details else ""))
         return True
 
     def save(self) -> bool:
@@ -133,8 +191,13 @@ class FileController(QObject):
         return self.save_to(target)
 
     def save_to(self, path: Path) -> bool:
+        """Save to ``path``: the thumbnail drawn here (GL), the file written on a worker thread
+        while the window keeps answering; a failure leaves the old file whole."""
+        doc = self.editor.doc
         try:
-            save_document(self.editor.doc, path, thumbnail=self.thumbnailer)
+            png = self.thumbnailer(doc) if self.thumbnailer is not None else None
+            run_in_background(self.window, f"Saving {path.name}…",
+                              lambda: save_document(doc, path, thumbnail=None if png is None else (lambda _doc: png)))
         except S25DError as error:
             QMessageBox.warning(self.window, "s25d", str(error).splitlines()[0])
             return False
@@ -165,7 +228,10 @@ class FileController(QObject):
             self.message.emit(f"Autosave failed: {str(error).splitlines()[0]}")
             return False
         note = {"original": str(self.editor.path) if self.editor.path else None, "saved_at": time.time()}
-        self.recovery_note.write_text(json.dumps(note), encoding="utf-8")
+        try:
+            write_atomically(self.recovery_note, json.dumps(note).encode("utf-8"))
+        except S25DError:
+            pass  # the note only names the original file: the work itself is in the recovery file
         self.message.emit("Autosaved")
         return True
 
@@ -175,6 +241,8 @@ class FileController(QObject):
 
     def offer_recovery(self) -> bool:
         """After a crash: offer to reopen the autosaved work; True when it was recovered."""
+        for path in (self.recovery_file, self.recovery_note):
+            remove_stale_temporaries(path)
         if not self.recovery_file.exists():
             return False
         try:
@@ -182,6 +250,8 @@ class FileController(QObject):
         except (OSError, ValueError):
             note = {}
         original = note.get("original")
+        if isinstance(original, str):
+            remove_stale_temporaries(original)
         when = time.strftime("%Y-%m-%d %H:%M", time.localtime(note.get("saved_at", self.recovery_file.stat().st_mtime)))
         answer = QMessageBox.question(
             self.window,
@@ -197,6 +267,8 @@ class FileController(QObject):
             doc = load_document(self.recovery_file)
         except S25DError as error:
             QMessageBox.warning(self.window, "s25d", f"Cannot recover: {str(error).splitlines()[0]}")
+            return False
+        if not self.prepare_for_editing(doc):
             return False
         self.editor.replace_document(doc, Path(original) if original else None)
         self.editor.stack.resetClean()

@@ -5,6 +5,7 @@ unless a name says ``screen``.
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -19,12 +20,19 @@ def sample_path(path: BezierPath, per_segment: int = SAMPLES_PER_SEGMENT) -> np.
     segments = path.segments()
     if len(segments) == 0:
         return path.points.copy()
-    t = np.linspace(0.0, 1.0, per_segment, endpoint=False)[:, None]
-    basis = np.hstack([(1 - t) ** 3, 3 * (1 - t) ** 2 * t, 3 * (1 - t) * t**2, t**3])  # (S, 4)
-    dense = np.einsum("sj,kjd->ksd", basis, segments).reshape(-1, 2)
+    dense = np.matmul(_bezier_basis(per_segment), segments).reshape(-1, 2)  # (k, S, 2) flattened
     if not path.closed:
         dense = np.vstack([dense, segments[-1, 3][None, :]])
     return dense
+
+
+@functools.lru_cache(maxsize=8)
+def _bezier_basis(per_segment: int) -> np.ndarray:
+    """The (S, 4) Bernstein weights at S parameters in [0, 1) (read-only: shared by every call)."""
+    t = np.linspace(0.0, 1.0, per_segment, endpoint=False)[:, None]
+    basis = np.hstack([(1 - t) ** 3, 3 * (1 - t) ** 2 * t, 3 * (1 - t) * t**2, t**3])
+    basis.flags.writeable = False
+    return basis
 
 
 def point_in_polygons(point: tuple[float, float], polygons: list[np.ndarray], evenodd: bool = False) -> bool:

@@ -5,7 +5,7 @@ high-density screens; the disabled state is greyed by Qt itself.
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 from PyQt6.QtCore import QPointF, QRectF, Qt
 from PyQt6.QtGui import QColor, QIcon, QPainter, QPainterPath, QPen, QPixmap, QPolygonF
@@ -22,7 +22,7 @@ def _pen(painter: QPainter, color: QColor = INK, width: float = 1.8) -> None:
     painter.setBrush(Qt.BrushStyle.NoBrush)
 
 
-def _poly(points: list[tuple[float, float]]) -> QPolygonF:
+def _poly(points: Sequence[tuple[float, float]]) -> QPolygonF:
     return QPolygonF([QPointF(x, y) for x, y in points])
 
 
@@ -32,6 +32,15 @@ def _pen_tool(p: QPainter) -> None:
     p.drawLine(QPointF(14, 6), QPointF(18, 10))
     p.setBrush(ACCENT)
     p.drawEllipse(QPointF(5, 19), 1.6, 1.6)
+
+
+def _redraw_tool(p: QPainter) -> None:
+    p.setPen(QPen(INK, 1.2, Qt.PenStyle.DashLine))
+    p.drawEllipse(QRectF(2.5, 5, 12, 12))
+    _pen(p, ACCENT, 1.8)
+    p.drawEllipse(QRectF(7, 3, 13, 13))
+    _pen(p)
+    p.drawPolygon(_poly([(9, 22), (10.5, 18), (17, 11.5), (19.5, 14), (13, 20.5)]))
 
 
 def _move_tool(p: QPainter) -> None:
@@ -106,6 +115,7 @@ def _library(p: QPainter) -> None:
 
 DRAWINGS: dict[str, Drawing] = {
     "pen": _pen_tool,
+    "redraw": _redraw_tool,
     "move": _move_tool,
     "select": _select_tool,
     "constraint": _constraint_tool,

@@ -6,13 +6,15 @@ library folder persist with QSettings.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from PyQt6.QtCore import QSettings, QSize, Qt
 from PyQt6.QtGui import QAction, QActionGroup, QCloseEvent, QDragEnterEvent, QDropEvent, QKeySequence
 from PyQt6.QtWidgets import QDockWidget, QLabel, QMainWindow, QMenu, QPushButton, QToolBar, QWidget
 
-from s25d.commands.operations import Compound, RemoveItem
+from s25d.commands.clips import delete_parts
 from s25d.plugin_host.manager import load_effects
 from s25d.ui.docks.key_views import KeyViewsDock
 from s25d.ui.docks.lights import LightsDock
@@ -22,7 +24,12 @@ from s25d.ui.editor_state import Editor
 from s25d.ui.exports import ExportActions
 from s25d.ui.files import FileController
 from s25d.ui.icons import icon
+from s25d.ui.offscreen import OffscreenRenderer
+from s25d.ui.tools.constraint import ConstraintTool
 from s25d.ui.viewport import Viewport
+
+if TYPE_CHECKING:
+    from s25d.ui.material_window import MaterialWindow
 
 DROPPABLE = (".s25d", ".svg")
 TOOL_BUTTON_PX = 76
@@ -36,9 +43,10 @@ class MainWindow(QMainWindow):
         self.settings = settings or QSettings()
         self.editor = Editor(parent=self)
         self.effects = load_effects()
+        self.offscreen = OffscreenRenderer(self.effects)
         self.viewport = Viewport(self.editor, self.effects, self)
         self.setCentralWidget(self.viewport.widget)
-        self.files = FileController(self, self.editor, self.settings, recovery_dir)
+        self.files = FileController(self, self.editor, self.settings, self.offscreen, recovery_dir)
         self.exports = ExportActions(self, self.editor, self.viewport)
         self.status_label = QLabel("Ready")
         self.statusBar().addWidget(self.status_label, 1)
@@ -52,11 +60,12 @@ class MainWindow(QMainWindow):
         self.viewport.statusMessage.connect(self.show_status)
         self.files.message.connect(self.show_status)
         self.docks: dict[str, QDockWidget] = {}
-        self.material_window = None
+        self.material_window: MaterialWindow | None = None
         self._build_docks()
         self._build_actions()
         self._build_menus()
         self._build_toolbar()
+        self.parts_dock.context_actions = [self.tool_actions["redraw"], self.hide_here_action, self.merge_menu]
         self.setAcceptDrops(True)
         self.editor.stack.cleanChanged.connect(self._update_title)
         self.editor.documentReplaced.connect(self._update_title)
@@ -85,7 +94,9 @@ class MainWindow(QMainWindow):
         self._dock("properties", "Properties", self.properties_dock, right)
         self._dock("lights", "Lights", self.lights_dock, right)
 
-    def _action(self, text: str, slot, shortcut: QKeySequence | str | None = None, tip: str = "") -> QAction:  # noqa: ANN001
+    def _action(
+        self, text: str, slot: Callable[[], object], shortcut: QKeySequence | QKeySequence.StandardKey | str | None = None, tip: str = ""
+    ) -> QAction:
         action = QAction(text, self)
         if shortcut is not None:
             action.setShortcut(QKeySequence(shortcut))
@@ -107,6 +118,18 @@ class MainWindow(QMainWindow):
         self.delete_action = self._action("&Delete", self.delete_selection, keys.Delete, "Delete the selected parts")
         self.select_all_action = self._action("Select &All", self.select_all, keys.SelectAll)
         self.fit_action = self._action("&Fit model", self.viewport.fit_to_model, None, "Frame the whole model (F)")
+        self.hide_here_action = self._action(
+            "&Hide in This Key View", self.toggle_hidden_here, "H",
+            "Hide the selected parts in the key view here only (a far eye in a side view); again to show them",
+        )
+        self.onion_action = self._action(
+            "&Onion Skin", self.toggle_onion_skin, "O",
+            "Show the selected part's drawings in its nearest other key views, faint, to trace against",
+        )
+        self.onion_action.setCheckable(True)
+        self.merge_menu = QMenu("&Merge Into Part", self)
+        self.merge_menu.setToolTip("Make the selected part's drawings another part's drawings in their key views")
+        self.merge_menu.aboutToShow.connect(lambda: self.fill_merge_menu(self.merge_menu))
         self.library_action = self._action(
             "&Material library…", self.show_material_library, "Ctrl+L", "Materials: thumbnails, parameters, save as new"
         )
@@ -129,7 +152,8 @@ class MainWindow(QMainWindow):
             action.setIconText(tool.label.split()[-1].capitalize())  # "Shading constraint" -> "Constraint"
         self.tool_actions[self.viewport.tool.name].setChecked(True)
         self.viewport.toolChanged.connect(lambda name: self.tool_actions[name].setChecked(True))
-        self.constraint_kind_action = self._action("Crease", self.toggle_constraint_kind, None, "Switch the shading constraint tool between crease and ridge (T while drawing)")
+        self.constraint_kind_action = self._action(
+            "Crease", self.toggle_constraint_kind, None, "Switch the shading constraint tool between crease and ridge (T while drawing)")
         self.constraint_kind_action.setIcon(icon("crease"))
         self.fit_action.setIcon(icon("fit"))
         self.fit_action.setIconText("Fit")
@@ -158,6 +182,7 @@ class MainWindow(QMainWindow):
     def _build_menus(self) -> None:
         bar = self.menuBar()
         file_menu = bar.addMenu("&File")
+        assert file_menu is not None
         file_menu.addActions([self.new_action, self.open_action])
         self.recent_menu = QMenu("Open &Recent", self)
         file_menu.addMenu(self.recent_menu)
@@ -172,8 +197,12 @@ class MainWindow(QMainWindow):
         edit_menu.addActions([self.undo_action, self.redo_action])
         edit_menu.addSeparator()
         edit_menu.addActions([self.delete_action, self.select_all_action])
+        edit_menu.addSeparator()
+        edit_menu.addAction(self.hide_here_action)
+        edit_menu.addMenu(self.merge_menu)
         view_menu = bar.addMenu("&View")
         view_menu.addAction(self.fit_action)
+        view_menu.addAction(self.onion_action)
         view_menu.addSeparator()
         for dock in self.docks.values():
             view_menu.addAction(dock.toggleViewAction())
@@ -230,14 +259,58 @@ class MainWindow(QMainWindow):
 
     def toggle_constraint_kind(self) -> None:
         tool = self.viewport.tools["constraint"]
+        assert isinstance(tool, ConstraintTool)
         tool.toggle_kind()
         self.constraint_kind_action.setText(tool.kind.capitalize())
         self.constraint_kind_action.setIcon(icon(tool.kind))
 
+    def toggle_hidden_here(self) -> None:
+        """Hide the selected parts in the key view here, or show them if all are hidden here."""
+        ids = list(self.editor.selection)
+        if not ids:
+            self.show_status("Hide in this key view: select a part first")
+            return
+        show = all(not self.editor.visible_here(pid) for pid in ids)
+        if not self.editor.set_visible_here(ids, show):
+            self.show_status("Hide in this key view: the selected parts are not shown here")
+
+    def toggle_onion_skin(self) -> None:
+        self.viewport.onion_skin = self.onion_action.isChecked()
+        self.viewport.update()
+
+    def fill_merge_menu(self, menu: QMenu) -> None:
+        """One entry per part the selected part can be merged into."""
+        menu.clear()
+        selection = self.editor.selection
+        if len(selection) != 1:
+            menu.addAction("Select one part to merge").setEnabled(False)
+            return
+        source = selection[0]
+        for part in reversed(self.editor.doc.parts):
+            if part.id != source:
+                action = menu.addAction(part.name or part.id)
+                action.triggered.connect(lambda _=False, target=part.id: self.merge_selected_into(target))
+
+    def merge_selected_into(self, target_id: str) -> bool:
+        """Merge the one selected part into ``target_id``; a refusal goes to the status bar."""
+        from s25d.commands.parts import MergeError, merge_part_command
+
+        if len(self.editor.selection) != 1:
+            return False
+        try:
+            command = merge_part_command(self.editor.doc, self.editor.selection[0], target_id)
+        except MergeError as error:
+            self.show_status(f"Merge: {error}")
+            return False
+        self.editor.push(command)
+        self.editor.select([target_id])
+        self.show_status(command.label)
+        return True
+
     def delete_selection(self) -> None:
         ids = list(self.editor.selection)
         if ids:
-            self.editor.push(Compound([RemoveItem(("parts",), pid) for pid in ids], label="Delete"))
+            self.editor.push(delete_parts(self.editor.doc, ids))
 
     def select_all(self) -> None:
         self.editor.select([part.id for part in self.editor.doc.parts if not part.hidden])
@@ -246,7 +319,7 @@ class MainWindow(QMainWindow):
         from s25d.ui.material_window import MaterialWindow
 
         if self.material_window is None:
-            self.material_window = MaterialWindow(self.editor, self.settings, self.effects, self)
+            self.material_window = MaterialWindow(self.editor, self.settings, self.effects, self, self.offscreen)
         self.material_window.show()
         self.material_window.raise_()
 
@@ -304,4 +377,5 @@ class MainWindow(QMainWindow):
         self.files.discard_recovery()
         if self.material_window is not None:
             self.material_window.close()
+        self.offscreen.release()
         event.accept()

@@ -13,7 +13,9 @@ delete, import, export) are buttons under the list.
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 from PyQt6.QtCore import QSettings, QSize, Qt, QTimer
@@ -34,17 +36,21 @@ from PyQt6.QtWidgets import (
 )
 
 from s25d.commands.operations import Command, Compound, PutEntry, SetValue
-from s25d.effects.library import MaterialLibrary
+from s25d.effects.library import LibraryEntry, MaterialLibrary
 from s25d.errors import S25DError
 from s25d.model.document import BezierPath, Document, KeyView, Material, Part, PartView
+from s25d.model.geometry import CIRCLE_K
 from s25d.model.ids import unique_id
+from s25d.plugin_host.manager import EffectRegistry
 from s25d.ui.editor_state import Editor
+from s25d.ui.offscreen import OffscreenRenderer
 from s25d.ui.param_panel import ParamPanel
+
+T = TypeVar("T")
 
 THUMB_PX = 72
 THUMB_RADIUS = 48.0  # model units: the size of a typical part, so lengths in model units (fur, hatching) read right
 THUMB_FILL = 0.8  # the sphere's share of the thumbnail's width; fur strands grow into the rest
-CIRCLE_K = 0.5522847498  # cubic Bézier circle handle length
 ROLE = Qt.ItemDataRole.UserRole
 GRID = QSize(THUMB_PX + 40, THUMB_PX + 40)  # every cell the same size: the rows line up
 
@@ -73,8 +79,10 @@ def sphere_document(material: Material, doc: Document) -> Document:
 
 
 class MaterialWindow(QWidget):
-    def __init__(self, editor: Editor, settings: QSettings, effects, parent: QWidget | None = None) -> None:  # noqa: ANN001
-        super().__init__(parent, Qt.WindowType.Tool)
+    def __init__(self, editor: Editor, settings: QSettings, effects: EffectRegistry, parent: QWidget | None = None,
+                 offscreen: OffscreenRenderer | None = None) -> None:
+        super().__init__(parent, Qt.WindowType.Tool)  # type: ignore[arg-type]  # PyQt6 6.12's stub types parent as Self
+        self.offscreen = offscreen  # the editor window's headless renderer (thumbnails)
 
         self.setWindowTitle("Shading and material library")
         self.setObjectName("material-library")
@@ -153,7 +161,7 @@ class MaterialWindow(QWidget):
         editor.documentReplaced.connect(self.reload)
         self.reload()
 
-    def _button(self, text: str, tip: str, slot) -> QPushButton:  # noqa: ANN001
+    def _button(self, text: str, tip: str, slot) -> QPushButton:
         button = QPushButton(text)
         button.setToolTip(tip)
         button.clicked.connect(slot)
@@ -207,16 +215,20 @@ class MaterialWindow(QWidget):
 
     def thumbnail(self, material: Material) -> QIcon:
         """The material on the proxy sphere under the model's lights (cached by its values)."""
-        from s25d.render.camera import Camera
+        from s25d.render.cpu.camera import Camera
         from s25d.render.renderer import render_image
 
         signature = (material.effect, repr(sorted(material.params.items())), repr(self.editor.doc.lights))
         if signature not in self._thumbs:
             camera = Camera((0.0, 0.0), THUMB_PX * THUMB_FILL / (2.0 * THUMB_RADIUS), THUMB_PX, THUMB_PX)
-            image = render_image(sphere_document(material, self.editor.doc), 0.0, 0.0, THUMB_PX, THUMB_PX, camera=camera)
+            sphere = sphere_document(material, self.editor.doc)
+            if self.offscreen is not None:
+                image = self.offscreen.image(sphere, 0.0, 0.0, THUMB_PX, THUMB_PX, camera=camera)
+            else:  # a window of its own (no editor window's service): a renderer per thumbnail
+                image = render_image(sphere, 0.0, 0.0, THUMB_PX, THUMB_PX, camera=camera, effects=self.effects)
             rgba = np.ascontiguousarray(image)
-            qimage = QImage(rgba.data, THUMB_PX, THUMB_PX, 4 * THUMB_PX, QImage.Format.Format_RGBA8888).copy()
-            pixmap = QPixmap.fromImage(qimage)
+            qimage = QImage(rgba.tobytes(), THUMB_PX, THUMB_PX, 4 * THUMB_PX, QImage.Format.Format_RGBA8888).copy()
+            pixmap: QPixmap = QPixmap.fromImage(qimage)
             icon = QIcon(pixmap)
             icon.addPixmap(pixmap, QIcon.Mode.Selected)  # no selection tint: the colours are the point
             self._thumbs[signature] = icon
@@ -231,7 +243,7 @@ class MaterialWindow(QWidget):
             self.draft = self._material_for(self.current)
         self._show_current()
 
-    def _entry(self):  # noqa: ANN202 - the LibraryEntry chosen, or None for a model material
+    def _entry(self) -> LibraryEntry | None:
         if self.current is None or self.current[0] != "lib":
             return None
         return self.library.get(self.current[1])
@@ -257,6 +269,8 @@ class MaterialWindow(QWidget):
         self.export_button.setEnabled(entry is not None)
 
     def _show_title(self) -> None:
+        if self.current is None:
+            return
         material = self._material_for(self.current)
         spec = self.effects.get(material.effect)
         self.title.setText(f"<b>{material.name or material.id}</b> — {spec.name if spec else material.effect}<br>{self._where()}")
@@ -326,10 +340,14 @@ class MaterialWindow(QWidget):
         if self.current is not None and self.current[0] == "doc":
             row = self.list.currentRow()
             self._refresh_values()
-            self._thumb_queue.append(self.list.item(row))
+            item = self.list.item(row)
+            if item is not None:
+                self._thumb_queue.append(item)
             self._thumb_timer.start()
 
     def _refresh_values(self) -> None:
+        if self.current is None:
+            return
         material = self._material_for(self.current)
         for name, widget in self.panel.rows.items():
             value = material.params.get(name)
@@ -371,7 +389,7 @@ class MaterialWindow(QWidget):
         self.reload()
         return True
 
-    def _library_call(self, work) -> object | None:  # noqa: ANN001
+    def _library_call(self, work: Callable[[], T]) -> T | None:
         """Run one library operation; a problem is one line in a message box."""
         try:
             return work()
@@ -414,8 +432,9 @@ class MaterialWindow(QWidget):
         copied = self._library_call(lambda: self.library.duplicate(entry.id))
         if copied is None:
             return False
-        if self.draft_changed and self.draft is not None:
-            self._library_call(lambda: self.library.update(copied.id, self.draft.params))
+        draft = self.draft
+        if self.draft_changed and draft is not None:
+            self._library_call(lambda: self.library.update(copied.id, draft.params))
         self._show_entry(copied.id)
         return True
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PyQt6.QtCore import QEvent, QObject, Qt, pyqtSignal
+from PyQt6.QtCore import QEvent, QObject, Qt
 from PyQt6.QtGui import QKeyEvent
 from PyQt6.QtWidgets import (
     QCheckBox,
@@ -26,6 +26,7 @@ from PyQt6.QtWidgets import (
 )
 
 from s25d.effects.spec import EffectSpec, Param
+from s25d.ui.signals import signal
 from s25d.ui.widgets import ColorButton
 
 SLIDER_STEPS = 1000
@@ -36,9 +37,9 @@ CHOOSE_TEXTURE = "Choose a PNG…"
 class NumberRow(QWidget):
     """Slider + spin box for a float or int parameter, kept in step with each other."""
 
-    valueEdited = pyqtSignal(object)
-    pressed = pyqtSignal()
-    cancelled = pyqtSignal(object)  # Esc during a slider drag: the value before it
+    valueEdited = signal(object)
+    pressed = signal()
+    cancelled = signal(object)  # Esc during a slider drag: the value before it
 
     def __init__(self, param: Param, value: float) -> None:
         super().__init__()
@@ -68,7 +69,7 @@ class NumberRow(QWidget):
         self.slider.sliderPressed.connect(self._press)
         self.slider.valueChanged.connect(self._slid)
         self.field.valueChanged.connect(self._typed)
-        self.slider.installEventFilter(self)
+        self.slider.installEventFilter(self)  # type: ignore[arg-type]  # PyQt6 6.12's stub wants the slider's own type
 
     def _press(self) -> None:
         self._value_at_press = self.field.value()
@@ -97,7 +98,7 @@ class NumberRow(QWidget):
         self.field.blockSignals(True)
         span = max(self.high - self.low, 1e-12)
         self.slider.setValue(round((float(value) - self.low) / span * SLIDER_STEPS))
-        self.field.setValue(int(value) if self.param.type == "int" else float(value))
+        self.field.setValue(int(value) if self.param.type == "int" else float(value))  # type: ignore[arg-type]  # an int field for int parameters
         self.slider.blockSignals(False)
         self.field.blockSignals(False)
 
@@ -109,7 +110,7 @@ class NumberRow(QWidget):
             value = self.low + round((value - self.low) / self.param.step) * self.param.step
         value = int(round(value)) if self.param.type == "int" else round(float(value), 6)
         self.field.blockSignals(True)
-        self.field.setValue(value)
+        self.field.setValue(value)  # type: ignore[arg-type]  # an int field for int parameters
         self.field.blockSignals(False)
         self.valueEdited.emit(value)
 
@@ -127,10 +128,10 @@ class ParamPanel(QWidget):
     ``textureChosen(name, asset_name, png_bytes)`` asks the owner to add an image asset.
     """
 
-    paramEdited = pyqtSignal(str, object)
-    gestureStarted = pyqtSignal()
-    gestureCancelled = pyqtSignal(str, object)  # a parameter's name and its value before the drag
-    textureChosen = pyqtSignal(str, str, bytes)
+    paramEdited = signal(str, object)
+    gestureStarted = signal()
+    gestureCancelled = signal(str, object)  # a parameter's name and its value before the drag
+    textureChosen = signal(str, str, bytes)
 
     def __init__(self) -> None:
         super().__init__()
@@ -170,19 +171,24 @@ class ParamPanel(QWidget):
         if param.type == "bool":
             box = QCheckBox()
             box.setChecked(bool(value))
-            box.toggled.connect(lambda checked, n=name: (self.gestureStarted.emit(), self.paramEdited.emit(n, bool(checked))))
+            box.toggled.connect(lambda checked, n=name: self._edited(n, bool(checked)))
             return box
         if param.type == "color":
             button = ColorButton(tuple(value))
-            button.colorChanged.connect(lambda rgba, n=name: (self.gestureStarted.emit(), self.paramEdited.emit(n, tuple(rgba))))
+            button.colorChanged.connect(lambda rgba, n=name: self._edited(n, tuple(rgba)))
             return button
         if param.type == "enum":
             combo = QComboBox()
             combo.addItems(list(param.choices))
             combo.setCurrentText(str(value))
-            combo.activated.connect(lambda i, n=name, c=combo: (self.gestureStarted.emit(), self.paramEdited.emit(n, c.itemText(i))))
+            combo.activated.connect(lambda i, n=name, c=combo: self._edited(n, c.itemText(i)))
             return combo
         return self._texture_row(param, str(value), assets)
+
+    def _edited(self, name: str, value: object) -> None:
+        """A one-step edit (a check box, a colour, a choice): a gesture of its own."""
+        self.gestureStarted.emit()
+        self.paramEdited.emit(name, value)
 
     def _texture_row(self, param: Param, value: str, assets: list[str]) -> QComboBox:
         combo = QComboBox()

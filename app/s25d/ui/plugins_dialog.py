@@ -21,6 +21,7 @@ from PyQt6.QtWidgets import (
     QTreeWidget,
     QTreeWidgetItem,
     QVBoxLayout,
+    QWidget,
 )
 
 if TYPE_CHECKING:
@@ -29,7 +30,7 @@ if TYPE_CHECKING:
 PROBLEM = QColor(190, 40, 30)
 
 
-def problems(viewport: "Viewport") -> list[str]:
+def problems(viewport: Viewport) -> list[str]:
     """One line per disabled plugin or effect, load report first, then compile errors."""
     lines = list(viewport.effects.report) if viewport.effects is not None else []
     errors = viewport.renderer.effect_errors if viewport.renderer is not None else {}
@@ -37,7 +38,7 @@ def problems(viewport: "Viewport") -> list[str]:
     return lines
 
 
-def compile_all(viewport: "Viewport") -> None:
+def compile_all(viewport: Viewport) -> None:
     """Build every effect's programs now (in the viewport's context); failures land in effect_errors."""
     renderer = viewport.renderer
     if renderer is None or viewport.effects is None:
@@ -54,7 +55,7 @@ def compile_all(viewport: "Viewport") -> None:
 class PluginsDialog(QDialog):
     """A tree: effects (id, version, package, state) and plugins (package, version, state)."""
 
-    def __init__(self, viewport: "Viewport", parent=None) -> None:  # noqa: ANN001
+    def __init__(self, viewport: Viewport, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle("Plugins and effects")
         self.viewport = viewport

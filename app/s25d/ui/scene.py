@@ -1,17 +1,24 @@
 """What the viewport shows at the current orientation, as outlines the tools can hit-test.
 
-At a key view the outlines come straight from the parts' Bézier paths there (what the
-artist edits); between key views they come from interpolation (``interpolate_view``).
+Every part shows at every key view (``Editor.view_here``): a part drawn there is its Bézier
+paths (what the artist edits); a part not drawn there is its *guess*, the blend of its drawn
+views (``Outline.guess``), which editing adopts. Between key views the outlines are what a
+render shows there. Outlines are in the model's depth order, back to front,
+as the renderer draws them.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from s25d.model.document import Document
 from s25d.model.interpolate import interpolate_view
 from s25d.ui.geometry import distance_to_polyline, point_in_polygons, sample_path
+
+if TYPE_CHECKING:
+    from s25d.ui.editor_state import Editor
 
 
 @dataclass
@@ -22,6 +29,7 @@ class Outline:
     polylines: list[np.ndarray]
     closed: list[bool]
     evenodd: bool = False
+    guess: bool = False
 
     def contains(self, point: tuple[float, float]) -> bool:
         closed = [poly for poly, c in zip(self.polylines, self.closed) if c]
@@ -35,26 +43,28 @@ class Outline:
         return float(pts[:, 0].min()), float(pts[:, 1].min()), float(pts[:, 0].max()), float(pts[:, 1].max())
 
 
-def key_view_outlines(doc: Document, view_id: str) -> list[Outline]:
-    """Outlines of every visible part drawn in key view ``view_id``, back to front."""
+def editor_outlines(editor: Editor) -> list[Outline]:
+    """Every part the editor shows at its orientation, back to front (see the module docstring)."""
+    doc, here = editor.doc, editor.key_view_here()
+    parts = {part.id: part for part in doc.parts}
     outlines = []
-    for part in doc.parts:
-        part_view = part.views.get(view_id)
-        if part.hidden or part_view is None or not part_view.visible or not part_view.paths:
-            continue
-        outlines.append(
-            Outline(
-                part.id,
-                [sample_path(path) for path in part_view.paths],
-                [path.closed for path in part_view.paths],
-                part.fill_rule == "evenodd",
-            )
-        )
-    return outlines
+    for shape in editor.view_here().shapes:
+        part = parts[shape.part_id]
+        evenodd = part.fill_rule == "evenodd"
+        drawn = part.views.get(here.id) if here is not None else None
+        if drawn is not None and any(len(path.points) >= 2 for path in drawn.paths):
+            paths = drawn.paths
+            outlines.append(Outline(part.id, [sample_path(path) for path in paths], [path.closed for path in paths], evenodd))
+        elif here is not None:  # a guess, in the key view's drawing coordinates
+            to_drawing = editor.drawing_roll()
+            outlines.append(Outline(part.id, [poly @ to_drawing for poly in shape.paths], list(shape.closed), evenodd, True))
+        elif shape.paths:
+            outlines.append(Outline(part.id, list(shape.paths), list(shape.closed), evenodd))
+    return [outline for outline in outlines if outline.polylines]
 
 
 def interpolated_outlines(doc: Document, pitch: float, yaw: float) -> list[Outline]:
-    """Outlines of the parts as interpolation places them at (pitch, yaw)."""
+    """Outlines of the parts as interpolation places them at (pitch, yaw) in a render."""
     view = interpolate_view(doc, pitch, yaw)
     return [
         Outline(shape.part_id, list(shape.paths), list(shape.closed), shape.fill_rule == "evenodd")

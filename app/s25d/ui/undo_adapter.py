@@ -51,7 +51,7 @@ class UndoCommand(QUndoCommand):
         self._merge_id = merge_ids.id_for(command.merge_key)
         self._cancelled = False
 
-    def id(self) -> int:  # noqa: A003 - Qt's name
+    def id(self) -> int:
         return self._merge_id
 
     def redo(self) -> None:
@@ -66,7 +66,7 @@ class UndoCommand(QUndoCommand):
             self.setObsolete(True)
         self._changed()
 
-    def mergeWith(self, other: QUndoCommand) -> bool:  # noqa: N802 - Qt's name
+    def mergeWith(self, other: QUndoCommand) -> bool:
         if not isinstance(other, UndoCommand) or other.id() != self.id():
             return False
         if not self.command.merge(other.command):

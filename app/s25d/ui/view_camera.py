@@ -1,6 +1,6 @@
 """The viewport's camera: the renderer's ``Camera`` made mutable for zooming and panning.
 
-Every screen<->model mapping goes through ``s25d.render.camera.Camera`` (the renderer's
+Every screen<->model mapping goes through ``s25d.render.cpu.camera.Camera`` (the renderer's
 own), so the overlays the editor paints and the image the renderer draws line up exactly.
 The renderer counts pixels from the bottom (OpenGL), Qt widgets from the top: the flip is
 done here and nowhere else.
@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from s25d.render.camera import Camera, fit_camera
+from s25d.render.cpu.camera import Camera, fit_camera
 
 FIT_MARGIN = 0.12
 MIN_SCALE = 1e-3
@@ -52,9 +52,10 @@ class ViewCamera:
         return self.render_camera().to_view(np.array([[x, self.height - y]]))[0]
 
     def fit(self, bounds: tuple[float, float, float, float]) -> None:
-        """Show ``bounds`` (xmin, ymin, xmax, ymax, on screen's axes) whole, with a margin."""
+        """Show ``bounds`` (xmin, ymin, xmax, ymax, on screen's axes) whole, with a margin; a
+        window not laid out yet (no size) keeps a usable scale within the zoom limits."""
         fitted = fit_camera(bounds, self.width, self.height, FIT_MARGIN)
-        self.center, self.scale = fitted.center, fitted.scale
+        self.center, self.scale = fitted.center, float(np.clip(fitted.scale, MIN_SCALE, MAX_SCALE))
 
     def zoom_at(self, factor: float, x: float, y: float) -> None:
         """Zoom by ``factor`` keeping the model point under pixel (x, y) in place."""

@@ -80,7 +80,8 @@ class ViewCube:
             if abs(a) <= 1.0 and abs(b) <= 1.0:
                 cell = lambda t: 0 if abs(t) <= 1.0 / 3.0 else (1 if t > 0 else -1)  # noqa: E731
                 direction = n + cell(a) * uu + cell(b) * vv
-                return tuple(int(round(c)) for c in direction)
+                i, j, k = (int(round(c)) for c in direction)
+                return i, j, k
         return None
 
     def _arrow_tip(self, rect: QRectF, name: str) -> QPointF:
@@ -139,7 +140,7 @@ class ViewCube:
                 return label
         return None
 
-    def _paint_label(self, painter: QPainter, rect: QRectF, rotation: np.ndarray, n, uu, vv, label: str, facing: float) -> None:  # noqa: ANN001
+    def _paint_label(self, painter: QPainter, rect: QRectF, rotation: np.ndarray, n, uu, vv, label: str, facing: float) -> None:
         """The label printed on the face itself: it turns and foreshortens with the cube."""
         origin, pu, pv = self._project(rect, rotation, np.array([n, n + uu, n + vv]))
         a, b = (pu - origin) / LABEL_UNITS, (origin - pv) / LABEL_UNITS  # text's x right, y down
@@ -150,7 +151,7 @@ class ViewCube:
         painter.drawText(QRectF(-span, -span / 2, 2 * span, span), Qt.AlignmentFlag.AlignCenter, label)
         painter.restore()
 
-    def _paint_hover(self, painter: QPainter, rect: QRectF, rotation: np.ndarray, n, uu, vv) -> None:  # noqa: ANN001
+    def _paint_hover(self, painter: QPainter, rect: QRectF, rotation: np.ndarray, n, uu, vv) -> None:
         hover = np.array(self.hover, dtype=float)
         ia, ib = float(np.dot(hover, uu)), float(np.dot(hover, vv))
         lo_a, hi_a = (-1 / 3, 1 / 3) if ia == 0 else ((1 / 3, 1) if ia > 0 else (-1, -1 / 3))

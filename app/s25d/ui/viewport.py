@@ -20,14 +20,12 @@ Shift+middle pans; the wheel zooms at the cursor.
 """
 from __future__ import annotations
 
-import copy
+import dataclasses
 import functools
 import time
 
 import numpy as np
-from s25d.render.gl import platform as _platform  # noqa: F401
-from OpenGL import GL
-from PyQt6.QtCore import QCoreApplication, QEvent, QPointF, QRect, QSize, Qt, QTimer, pyqtSignal
+from PyQt6.QtCore import QCoreApplication, QEvent, QPointF, QRect, QSize, Qt, QTimer
 from PyQt6.QtGui import (
     QColor,
     QImage,
@@ -44,25 +42,32 @@ from PyQt6.QtGui import (
 from PyQt6.QtOpenGL import QOpenGLWindow
 from PyQt6.QtWidgets import QWidget
 
-from s25d.model.interpolate import interpolate_view
+from s25d.model.view import ViewAt
+from s25d.plugin_host.manager import EffectRegistry
+from s25d.render.gl import GL
 from s25d.render.renderer import Renderer
 from s25d.ui.editor_state import Editor
 from s25d.ui.geometry import orientation_facing
-from s25d.ui.scene import Outline, hit_part, interpolated_outlines, key_view_outlines
-from s25d.ui.tools.base import Tool
+from s25d.ui.onion import onion_outlines
+from s25d.ui.scene import Outline, editor_outlines, hit_part
+from s25d.ui.signals import signal
+from s25d.ui.tools.base import CLICK_SLOP_PX, Tool
 from s25d.ui.tools.constraint import ConstraintTool
 from s25d.ui.tools.move import MoveTool
 from s25d.ui.tools.pen import PenTool
+from s25d.ui.tools.redraw import RedrawTool
 from s25d.ui.tools.select import SelectTool
 from s25d.ui.view_camera import ViewCamera
 from s25d.ui.view_cube import ViewCube
 
 ORBIT_DEG_PER_PX = 0.4
 WHEEL_ZOOM_PER_NOTCH = 1.15
-CLICK_SLOP_PX = 3.0
 ANIMATION_INTERVAL_MS = 33
 BACKGROUND = (0.93, 0.93, 0.95, 1.0)
 SELECTION_COLOR = QColor(30, 120, 230)
+GUESS_OPACITY = 0.45
+GUESS_OUTLINE_COLOR = QColor(90, 96, 112)
+ONION_COLOR = QColor(230, 120, 40, 150)
 SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast")
 OVERLAY_TILE_PX = 32
 DRAG_EVENTS = (QEvent.Type.DragEnter, QEvent.Type.DragMove, QEvent.Type.DragLeave, QEvent.Type.Drop)
@@ -102,9 +107,11 @@ def painted_rects(image: QImage, tile: int = OVERLAY_TILE_PX) -> list[QRect]:
     merged down the rows while a run keeps its columns."""
     width, height = image.width(), image.height()
     bits = image.constBits()
+    assert bits is not None, "painted_rects takes a non-null image"
     bits.setsize(image.sizeInBytes())
-    pixels = np.frombuffer(bits, np.uint32).reshape(height, image.bytesPerLine() // 4)[:, :width]
-    whole = height // tile * tile  # reshape + max over whole tiles: 0.1 ms for 1024x768, reduceat 0.9 ms
+    raw = np.frombuffer(bits, np.uint32)  # type: ignore[call-overload]  # sip.voidptr has the buffer protocol
+    pixels = raw.reshape(height, image.bytesPerLine() // 4)[:, :width]
+    whole = height // tile * tile  # whole tiles by reshape and max: several times faster than reduceat
     rows = [pixels[:whole].reshape(-1, tile, width).max(axis=1)]
     if whole < height:
         rows.append(pixels[whole:].max(axis=0, keepdims=True))
@@ -128,10 +135,20 @@ def painted_rects(image: QImage, tile: int = OVERLAY_TILE_PX) -> list[QRect]:
     return rects
 
 
+def faded_guesses(view: ViewAt) -> ViewAt:
+    """The editor's view with its guesses drawn lighter (``GUESS_OPACITY``), as a new value."""
+    if not any(shape.guess for shape in view.shapes):
+        return view
+    shapes = [dataclasses.replace(shape, opacity=shape.opacity * GUESS_OPACITY) if shape.guess else shape
+              for shape in view.shapes]
+    return ViewAt(view.pitch, view.yaw, shapes)
+
+
 def over(color: tuple, backdrop: tuple) -> tuple[float, float, float, float]:
     """``color`` (straight alpha) composited over an opaque ``backdrop``."""
     alpha = float(color[3])
-    return tuple(float(c) * alpha + float(b) * (1.0 - alpha) for c, b in zip(color[:3], backdrop[:3])) + (1.0,)
+    r, g, b = (float(c) * alpha + float(b) * (1.0 - alpha) for c, b in zip(color[:3], backdrop[:3]))
+    return r, g, b, 1.0
 
 
 class Viewport(QOpenGLWindow):
@@ -141,17 +158,17 @@ class Viewport(QOpenGLWindow):
     for this window and sets the minimum size).
     """
 
-    statusMessage = pyqtSignal(str)
-    toolChanged = pyqtSignal(str)
-    effectErrorsChanged = pyqtSignal()  # an effect failed to compile (renderer.effect_errors grew)
+    statusMessage = signal(str)
+    toolChanged = signal(str)
+    effectErrorsChanged = signal()  # an effect failed to compile (renderer.effect_errors grew)
 
-    def __init__(self, editor: Editor, effects=None, parent: QWidget | None = None) -> None:  # noqa: ANN001 - an EffectRegistry
+    def __init__(self, editor: Editor, effects: EffectRegistry, parent: QWidget | None = None) -> None:
         super().__init__(QOpenGLWindow.UpdateBehavior.NoPartialUpdate)
         self._drawn_ahead = False  # see event()
         self._overlay: QImage | None = None  # see _paint_overlays_antialiased()
         self._overlay_rects: list[QRect] = []
         self.setFormat(viewport_format())
-        self.widget = QWidget.createWindowContainer(self, parent)
+        self.widget = QWidget.createWindowContainer(self, parent)  # type: ignore[type-var]  # PyQt6 6.12's stub types parent as Self
         self.widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.widget.setMinimumSize(320, 240)
         self.editor = editor
@@ -161,15 +178,18 @@ class Viewport(QOpenGLWindow):
         self.camera = ViewCamera(roll=editor.drawing_roll)
         self.cube = ViewCube()
         self.tools: dict[str, Tool] = {
-            tool.name: tool for tool in (PenTool(self), MoveTool(self), SelectTool(self), ConstraintTool(self))
+            tool.name: tool
+            for tool in (PenTool(self), RedrawTool(self), MoveTool(self), SelectTool(self), ConstraintTool(self))
         }
         self.tool = self.tools["select"]
+        self.onion_skin = False
         self.gl_renderer_string = ""
         self.frames_drawn = 0
         self._drag: str | None = None  # "tool", "orbit", "pan", "cube"
         self._last = QPointF()
         self._press = QPointF()
         self._outline_cache: tuple[tuple, list[Outline]] | None = None
+        self._fit_when_sized = False  # a fit asked for before the window had a size
         self._started = time.monotonic()
         self.animation = QTimer(self)
         self.animation.setInterval(ANIMATION_INTERVAL_MS)
@@ -194,24 +214,20 @@ class Viewport(QOpenGLWindow):
 
     # scene queries -----------------------------------------------------------------
     def outlines(self) -> list[Outline]:
-        """Every visible part's outline at the current orientation (cached per revision)."""
-        here = self.editor.key_view_here()
+        """Every part's outline at the current orientation, guesses included (cached per revision)."""
         key = (self.editor.revision, self.editor.pitch, self.editor.yaw, id(self.editor.doc))
         if self._outline_cache is None or self._outline_cache[0] != key:
-            doc = self.editor.doc
-            if here is not None:
-                outlines = key_view_outlines(doc, here.id)
-            else:
-                outlines = interpolated_outlines(doc, self.editor.pitch, self.editor.yaw)
-            self._outline_cache = (key, outlines)
+            self._outline_cache = (key, editor_outlines(self.editor))
         return self._outline_cache[1]
 
     def part_at(self, x: float, y: float, tolerance_px: float) -> str | None:
         return hit_part(self.outlines(), self.camera.to_model(x, y), tolerance_px / self.camera.scale)
 
     def fit_to_model(self) -> None:
-        """Frame the whole model (F)."""
+        """Frame the whole model (F); asked before the window has a size (a model opened before
+        it is shown), it frames the model once the window is laid out."""
         self.camera.width, self.camera.height = self.width(), self.height()  # resizeGL comes at the first paint
+        self._fit_when_sized = self.width() <= 0 or self.height() <= 0
         outlines = self.outlines()
         if outlines:
             shown = np.vstack([np.vstack(outline.polylines) for outline in outlines]) @ self.camera.roll().T
@@ -237,6 +253,8 @@ class Viewport(QOpenGLWindow):
 
     def resizeGL(self, width: int, height: int) -> None:
         self.camera.width, self.camera.height = self.width(), self.height()
+        if self._fit_when_sized and self.width() > 0 and self.height() > 0:
+            self.fit_to_model()
 
     def paintGL(self) -> None:
         start = time.perf_counter()
@@ -268,17 +286,17 @@ class Viewport(QOpenGLWindow):
 
     def _draw(self) -> None:
         doc = self.editor.doc
-        view = interpolate_view(doc, self.editor.pitch, self.editor.yaw)
-        shown = copy.copy(doc)  # the editor's backdrop shows through a transparent background
-        shown.background = over(doc.background, BACKGROUND)
+        view = faded_guesses(self.editor.view_here())
         ratio = self.devicePixelRatio()
         camera = self.camera.render_camera()
         if ratio != 1.0:
             camera = type(camera)(camera.center, camera.scale * ratio, round(camera.width * ratio), round(camera.height * ratio))
         errors_before = len(self.renderer.effect_errors)
-        self.renderer.render(shown, view, camera, framebuffer=self.defaultFramebufferObject(), time=self.clock())
+        backdrop = over(doc.background, BACKGROUND)  # the editor's backdrop shows through a transparent background
+        self.renderer.render(doc, view, camera, framebuffer=self.defaultFramebufferObject(), time=self.clock(),
+                             background=backdrop)
         # Hand the frame to the driver now: on llvmpipe its threads rasterise it while the
-        # overlays are painted (the swap would start them only after): 46-50 -> 56-59 fps.
+        # overlays are painted (the swap would start them only after; docs/PERFORMANCE.md).
         GL.glFlush()
         if len(self.renderer.effect_errors) != errors_before:
             QTimer.singleShot(0, self.effectErrorsChanged.emit)
@@ -291,7 +309,7 @@ class Viewport(QOpenGLWindow):
         Qt's GL paint engine antialiases only through the surface's samples; on a
         single-sampled surface the overlays are painted by the raster engine into an
         image first, and only its painted tiles are drawn over the picture (uploading
-        and blending the whole window-sized image took 4 ms a frame on llvmpipe).
+        and blending the whole window-sized image costs more than the tiles; docs/PERFORMANCE.md).
         """
         if self.format().samples() > 1:
             painter = QPainter(self)
@@ -326,7 +344,7 @@ class Viewport(QOpenGLWindow):
         """Seconds since the viewport started: the time animated effects see."""
         return time.monotonic() - self._started
 
-    def _update_animation(self, view) -> None:  # noqa: ANN001 - a ViewAt
+    def _update_animation(self, view: ViewAt) -> None:
         """Keep redrawing on a timer only while an animated effect is on screen."""
         animated = False
         for shape in view.shapes:
@@ -341,8 +359,15 @@ class Viewport(QOpenGLWindow):
     # overlays ----------------------------------------------------------------------
     def _paint_overlays(self, painter: QPainter) -> None:
         selected = set(self.editor.selection)
-        for outline in self.outlines() if selected else []:
-            if outline.part_id in selected:
+        if self.onion_skin:
+            for outline in onion_outlines(self.editor):
+                self._paint_outline(painter, outline, QPen(ONION_COLOR, 1.2))
+        guesses = any(shape.guess for shape in self.editor.view_here().shapes)
+        for outline in self.outlines() if selected or guesses else []:
+            if outline.guess:
+                color = SELECTION_COLOR if outline.part_id in selected else GUESS_OUTLINE_COLOR
+                self._paint_outline(painter, outline, QPen(color, 1.3, Qt.PenStyle.DashLine))
+            elif outline.part_id in selected:
                 self._paint_outline(painter, outline, QPen(SELECTION_COLOR, 1.5))
         self._paint_control_points(painter)
         self.tool.paint(painter)
@@ -367,8 +392,7 @@ class Viewport(QOpenGLWindow):
             return
         chosen = self.editor.selected_points
         for part_id in self.editor.selection:
-            part_view = self.editor.doc.part(part_id).views.get(here.id)
-            for path_index, path in enumerate(part_view.paths if part_view else []):
+            for path_index, path in enumerate(self.editor.paths_here(part_id)):
                 screen = self.camera.to_screen(path.points)
                 n = len(screen)
                 painter.setPen(QPen(QColor(120, 130, 150), 1.0))
@@ -388,17 +412,21 @@ class Viewport(QOpenGLWindow):
                         painter.drawEllipse(QPointF(x, y), 2.5, 2.5)
 
     def _paint_caption(self, painter: QPainter) -> None:
-        here = self.editor.key_view_here()
         painter.setPen(QColor(70, 74, 86))
         painter.drawText(12, 22, self.caption())
 
     def caption(self) -> str:
-        """Where the viewer is: the angles, the cube face seen head-on, the key view (or none)."""
+        """Where the viewer is: the angles, the cube face seen head-on, the key view (or none),
+        and how many parts show as guesses here."""
         here = self.editor.key_view_here()
         name = f"key view: {here.name or here.id}" if here else "between key views (editing adds one)"
         face = self.cube.face_label(self.editor.pitch, self.editor.yaw)
         seen = f"{face} face   " if face else ""
-        return f"pitch {self.editor.pitch:.0f}°  yaw {self.editor.yaw:.0f}°   {seen}{name}"
+        guesses = sum(1 for shape in self.editor.view_here().shapes if shape.guess)
+        note = ""
+        if guesses:
+            note = f"   {guesses} part{'s' if guesses != 1 else ''} not drawn here (dashed: guesses; move or Redraw to draw)"
+        return f"pitch {self.editor.pitch:.0f}°  yaw {self.editor.yaw:.0f}°   {seen}{name}{note}"
 
     # events ------------------------------------------------------------------------
     def event(self, event: QEvent) -> bool:

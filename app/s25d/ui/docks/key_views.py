@@ -1,12 +1,19 @@
-"""The key-views dock: the orientations the artist drew, to add, delete and jump to."""
+"""The key-views dock: the orientations the artist drew, to add, delete and jump to.
+
+**Add here** makes the current orientation a key view holding the model as it looks now;
+the **Presets** menu adds a named view (Left side, Top, a three-quarter view...) with no
+drawing yet, and turns there: every part shows its guess, which the artist corrects.
+"""
 from __future__ import annotations
 
 from typing import Any
 
 from PyQt6.QtCore import QAbstractListModel, QModelIndex, Qt
-from PyQt6.QtWidgets import QHBoxLayout, QListView, QPushButton, QVBoxLayout, QWidget
+from PyQt6.QtWidgets import QHBoxLayout, QListView, QMenu, QPushButton, QVBoxLayout, QWidget
 
-from s25d.commands.operations import Command, Compound, PutEntry, RemoveItem, SetValue
+from s25d.commands.operations import Command, Compound, InsertItem, PutEntry, RemoveItem, SetValue
+from s25d.model.document import KeyView
+from s25d.model.ids import unique_id
 from s25d.ui.editor_state import Editor
 
 
@@ -65,6 +72,32 @@ def delete_key_view_command(editor: Editor, view_id: str) -> Command:
     return Compound(commands, label="Delete key view")
 
 
+PRESET_VIEWS: tuple[tuple[str, str, float, float], ...] = (
+    ("left", "Left side", 0.0, 90.0),
+    ("right", "Right side", 0.0, -90.0),
+    ("back", "Back", 0.0, 180.0),
+    ("top", "Top", 90.0, 0.0),
+    ("bottom", "Bottom", -90.0, 0.0),
+    ("front-left", "Front-left 3/4", 0.0, 45.0),
+    ("front-right", "Front-right 3/4", 0.0, -45.0),
+    ("back-left", "Back-left 3/4", 0.0, 135.0),
+    ("back-right", "Back-right 3/4", 0.0, -135.0),
+)
+"""(id, name, pitch, yaw) of the views the Presets menu adds; sides as the view cube names them
+(Left is the model's -x side, facing the viewer at yaw 90)."""
+
+
+def add_preset_view(editor: Editor, view_id: str, name: str, pitch: float, yaw: float) -> bool:
+    """Add an empty key view at (pitch, yaw) and turn there; if one is there already, only turn
+    there. True when a key view was added (one undo step)."""
+    editor.set_orientation(pitch, yaw)
+    if editor.key_view_here() is not None:
+        return False
+    taken = (v.id for v in editor.doc.key_views)
+    editor.push(InsertItem(("key_views",), KeyView(unique_id(view_id, taken), pitch, yaw, name), label=f"Add key view {name}"))
+    return True
+
+
 class KeyViewsDock(QWidget):
     def __init__(self, editor: Editor) -> None:
         super().__init__()
@@ -76,12 +109,20 @@ class KeyViewsDock(QWidget):
         self.list.doubleClicked.connect(lambda index: self.jump_to(index.row()))
         self.add_button = QPushButton("Add here")
         self.add_button.setToolTip("Make the current orientation a key view, holding the model as it looks now")
+        self.preset_button = QPushButton("Presets")
+        self.preset_button.setToolTip("Add a key view at a usual orientation, with nothing drawn yet: the parts show their guesses there")
+        self.preset_menu = QMenu(self)
+        for view_id, name, pitch, yaw in PRESET_VIEWS:
+            action = self.preset_menu.addAction(f"{name}   ({pitch:.0f}°, {yaw:.0f}°)")
+            action.triggered.connect(lambda _=False, v=(view_id, name, pitch, yaw): self.add_preset(*v))
+        self.preset_button.setMenu(self.preset_menu)
         self.delete_button = QPushButton("Delete")
         self.delete_button.setToolTip("Delete the selected key view and the drawings in it")
         self.add_button.clicked.connect(self.add_here)
         self.delete_button.clicked.connect(self.delete_selected)
         buttons = QHBoxLayout()
         buttons.addWidget(self.add_button)
+        buttons.addWidget(self.preset_button)
         buttons.addWidget(self.delete_button)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
@@ -96,6 +137,9 @@ class KeyViewsDock(QWidget):
         _, commands = self.editor.key_view_commands()
         if commands:
             self.editor.push(Compound(commands, label="Add key view"))
+
+    def add_preset(self, view_id: str, name: str, pitch: float, yaw: float) -> None:
+        add_preset_view(self.editor, view_id, name, pitch, yaw)
 
     def delete_selected(self) -> None:
         rows = self.list.selectionModel().selectedRows()

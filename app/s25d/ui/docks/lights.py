@@ -1,21 +1,24 @@
 """The lights dock: pick a light, set its direction by dragging on a small sphere.
 
 The dot on the sphere is where the light hits it head-on (the direction toward the light,
-seen from the viewer); dragging it is one undo step, and Esc during the drag cancels it. Colour, intensity and whether lights
+seen from the viewer); dragging it is one undo step, and Esc during the drag cancels it. Colour, intensity, whether
+the light casts shadows (and how soft and how dark they are; each change one undo step) and whether lights
 stay with the camera or turn with the model are set below.
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
-from PyQt6.QtCore import QPointF, Qt, pyqtSignal
+from PyQt6.QtCore import QPointF, Qt
 from PyQt6.QtGui import QColor, QKeyEvent, QMouseEvent, QPainter, QPaintEvent, QPen, QRadialGradient
-from PyQt6.QtWidgets import QComboBox, QDoubleSpinBox, QFormLayout, QHBoxLayout, QPushButton, QWidget
+from PyQt6.QtWidgets import QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QHBoxLayout, QPushButton, QWidget
 
 from s25d.commands.operations import InsertItem, RemoveItem, SetValue
 from s25d.model.document import Light
 from s25d.model.ids import unique_id
 from s25d.ui.editor_state import Editor
+from s25d.ui.signals import signal
 from s25d.ui.widgets import ColorButton
 
 SPHERE_PX = 120
@@ -32,9 +35,9 @@ def direction_from_disk(x: float, y: float) -> tuple[float, float, float]:
 class LightSphere(QWidget):
     """A shaded sphere with a draggable highlight; emits the new direction while dragging."""
 
-    dragStarted = pyqtSignal()
-    directionDragged = pyqtSignal(tuple)
-    dragCancelled = pyqtSignal()
+    dragStarted = signal()
+    directionDragged = signal(tuple)
+    dragCancelled = signal()
 
     def __init__(self) -> None:
         super().__init__()
@@ -44,8 +47,9 @@ class LightSphere(QWidget):
         self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
         self._dragging = False
 
-    def set_direction(self, direction) -> None:  # noqa: ANN001
-        self.direction = tuple(float(c) for c in direction)
+    def set_direction(self, direction: Sequence[float]) -> None:
+        x, y, z = (float(c) for c in direction)
+        self.direction = (x, y, z)
         self.update()
 
     def _disk(self, pos: QPointF) -> tuple[float, float]:
@@ -118,6 +122,13 @@ class LightsDock(QWidget):
         self.intensity.setSingleStep(0.1)
         self.intensity.setToolTip("How bright the light is")
         self.intensity.editingFinished.connect(self._set_intensity)
+        self.shadows = QCheckBox("Casts shadows")
+        self.shadows.setToolTip("The light casts shadows between parts and the parts shadow themselves")
+        self.shadows.clicked.connect(self._set_shadows)
+        self.softness = self._unit_spin("How soft the shadow's edge is: 0 hard, 1 soft")
+        self.softness.editingFinished.connect(lambda: self._set_shadow_value("shadow_softness", self.softness, "Shadow softness"))
+        self.strength = self._unit_spin("How much of this light a shadow takes away: 1 all of it")
+        self.strength.editingFinished.connect(lambda: self._set_shadow_value("shadow_strength", self.strength, "Shadow strength"))
         self.space_combo = QComboBox()
         self.space_combo.addItems(["view", "model"])
         self.space_combo.setToolTip("view: lights stay with the camera; model: they turn with the model")
@@ -131,11 +142,22 @@ class LightsDock(QWidget):
         layout.addRow(self.sphere)
         layout.addRow("Colour", self.color_button)
         layout.addRow("Intensity", self.intensity)
+        layout.addRow(self.shadows)
+        layout.addRow("Shadow softness", self.softness)
+        layout.addRow("Shadow strength", self.strength)
         layout.addRow("Lights turn with", self.space_combo)
         self._merge_key: tuple | None = None
         editor.changed.connect(self._reload)
         editor.documentReplaced.connect(self._reload)
         self._reload()
+
+    @staticmethod
+    def _unit_spin(tip: str) -> QDoubleSpinBox:
+        spin = QDoubleSpinBox()
+        spin.setRange(0.0, 1.0)
+        spin.setSingleStep(0.05)
+        spin.setToolTip(tip)
+        return spin
 
     def light(self) -> Light | None:
         lights = self.editor.doc.lights
@@ -153,14 +175,19 @@ class LightsDock(QWidget):
 
     def refresh(self) -> None:
         light = self.light()
-        for widget in (self.sphere, self.color_button, self.intensity, self.remove_button):
+        for widget in (self.sphere, self.color_button, self.intensity, self.remove_button, self.shadows):
             widget.setEnabled(light is not None)
+        for widget in (self.softness, self.strength):
+            widget.setEnabled(light is not None and light.cast_shadows)
         self.space_combo.setCurrentText(self.editor.doc.light_space)
         if light is None:
             return
         self.sphere.set_direction(light.direction)
         self.color_button.set_color(light.color)
         self.intensity.setValue(light.intensity)
+        self.shadows.setChecked(light.cast_shadows)
+        self.softness.setValue(light.shadow_softness)
+        self.strength.setValue(light.shadow_strength)
 
     def _begin_drag(self) -> None:
         self._merge_key = ("light", self.editor.begin_gesture())
@@ -185,6 +212,16 @@ class LightsDock(QWidget):
         light = self.light()
         if light is not None and light.intensity != self.intensity.value():
             self.editor.push(SetValue(("lights", light.id, "intensity"), self.intensity.value(), "Light intensity"))
+
+    def _set_shadows(self, checked: bool) -> None:
+        light = self.light()
+        if light is not None and light.cast_shadows != checked:
+            self.editor.push(SetValue(("lights", light.id, "cast_shadows"), bool(checked), "Light shadows"))
+
+    def _set_shadow_value(self, name: str, spin: QDoubleSpinBox, label: str) -> None:
+        light = self.light()
+        if light is not None and getattr(light, name) != spin.value():
+            self.editor.push(SetValue(("lights", light.id, name), spin.value(), label))
 
     def _set_space(self, index: int) -> None:
         space = self.space_combo.itemText(index)

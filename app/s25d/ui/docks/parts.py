@@ -4,21 +4,42 @@ Order changes by Raise/Lower or by dragging a part to another place in the tree.
 
 ``PartsModel`` adapts the Qt-free document to Qt's item-model interface; every edit made
 through it (rename, hide, lock) is a command on the editor's undo stack. Each part's
-children are the key views it is drawn in; double-clicking one turns the view there.
+children are the key views it is drawn in, each with its own *Visible* box (hidden in that
+key view only); double-clicking one turns the view there. A part that is not drawn in the
+key view here (it shows its guess) is written in italics. The context menu holds Redraw,
+Hide in this key view and Merge into part.
+A clipped part is shown indented, one step per clip of its chain, with an arrow down toward
+its clip part (``ClipIndentDelegate``), as image editors show clipping masks.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
-from PyQt6.QtCore import QAbstractItemModel, QByteArray, QItemSelectionModel, QMimeData, QModelIndex, Qt
-from PyQt6.QtWidgets import QAbstractItemView, QHBoxLayout, QPushButton, QTreeView, QVBoxLayout, QWidget
+from PyQt6.QtCore import QAbstractItemModel, QByteArray, QItemSelectionModel, QMimeData, QModelIndex, QPoint, Qt
+from PyQt6.QtGui import QFont
+from PyQt6.QtWidgets import (
+    QAbstractItemView,
+    QHBoxLayout,
+    QMenu,
+    QPushButton,
+    QStyledItemDelegate,
+    QStyleOptionViewItem,
+    QTreeView,
+    QVBoxLayout,
+    QWidget,
+)
 
 from s25d.commands.operations import MoveItem, SetValue
+from s25d.model.clips import clip_depths
+from s25d.model.document import Part
 from s25d.ui.editor_state import Editor
 
 COLUMNS = ("Name", "Visible", "Locked")
 PART_MIME = "application/x-s25d-part-id"
 _PART = 0  # internalId of top-level rows; a child carries its part's row + 1
+CLIP_DEPTH_ROLE = Qt.ItemDataRole.UserRole + 1  # how many clips a part's chain has
+CLIP_INDENT_PX = 14
 
 
 class PartsModel(QAbstractItemModel):
@@ -29,19 +50,44 @@ class PartsModel(QAbstractItemModel):
         self.editor = editor
         editor.changed.connect(self._reset)
         editor.documentReplaced.connect(self._reset)
+        editor.orientationChanged.connect(self._key_view_may_have_changed)
+        # Looked up once per change rather than once per data() call, which a tree of
+        # thousands of parts makes many times per repaint.
+        self._here = self._key_view_id()
+        self._clip_depths: dict[str, int] | None = None
+
+    def _key_view_id(self) -> str | None:
+        here = self.editor.key_view_here()
+        return here.id if here is not None else None
+
+    def _key_view_may_have_changed(self) -> None:
+        """Italics follow the key view here: repaint the names when it changes (not while orbiting)."""
+        here_id = self._key_view_id()
+        if here_id != self._here:
+            self._here = here_id
+            if self.editor.doc.parts:
+                last = self.index(len(self.editor.doc.parts) - 1, 0)
+                self.dataChanged.emit(self.index(0, 0), last, [Qt.ItemDataRole.FontRole, Qt.ItemDataRole.ToolTipRole])
 
     def _reset(self) -> None:
         self.beginResetModel()
+        self._here = self._key_view_id()
+        self._clip_depths = None
         self.endResetModel()
 
-    def part_at_row(self, row: int):  # noqa: ANN201 - a Part
+    def _clip_depth(self, part_id: str) -> int:
+        if self._clip_depths is None:
+            self._clip_depths = clip_depths(self.editor.doc.parts)
+        return self._clip_depths.get(part_id, 0)
+
+    def part_at_row(self, row: int) -> Part:
         parts = self.editor.doc.parts
         return parts[len(parts) - 1 - row]
 
     def row_of(self, part_id: str) -> int:
         return len(self.editor.doc.parts) - 1 - self.editor.doc.part_index(part_id)
 
-    def _views_of(self, part) -> list[str]:  # noqa: ANN001
+    def _views_of(self, part) -> list[str]:
         return [v.id for v in self.editor.doc.key_views if v.id in part.views]
 
     def index(self, row: int, column: int, parent: QModelIndex = QModelIndex()) -> QModelIndex:
@@ -51,7 +97,7 @@ class PartsModel(QAbstractItemModel):
             return self.createIndex(row, column, _PART)
         return self.createIndex(row, column, parent.row() + 1)
 
-    def parent(self, index: QModelIndex) -> QModelIndex:  # type: ignore[override]
+    def parent(self, index: QModelIndex) -> QModelIndex:
         if not index.isValid() or index.internalId() == _PART:
             return QModelIndex()
         return self.createIndex(index.internalId() - 1, 0, _PART)
@@ -76,15 +122,28 @@ class PartsModel(QAbstractItemModel):
             return None
         if index.internalId() != _PART:
             part = self.part_at_row(index.internalId() - 1)
+            view = self.editor.doc.key_view(self._views_of(part)[index.row()])
             if index.column() == 0 and role == Qt.ItemDataRole.DisplayRole:
-                view = self.editor.doc.key_view(self._views_of(part)[index.row()])
-                return f"in {view.name or view.id} ({view.pitch:.0f}°, {view.yaw:.0f}°)"
+                hidden = "" if part.views[view.id].visible else ", hidden there"
+                return f"in {view.name or view.id} ({view.pitch:.0f}°, {view.yaw:.0f}°{hidden})"
+            if index.column() == 1 and role == Qt.ItemDataRole.CheckStateRole:
+                return Qt.CheckState.Checked if part.views[view.id].visible else Qt.CheckState.Unchecked
+            if index.column() == 1 and role == Qt.ItemDataRole.ToolTipRole:
+                return f"Visible in {view.name or view.id} (untick to hide the part in this key view only)"
             return None
         part = self.part_at_row(index.row())
         if index.column() == 0 and role in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole):
             return part.name or part.id
+        if index.column() == 0 and role == Qt.ItemDataRole.FontRole and self._guessed_here(part):
+            font = QFont()
+            font.setItalic(True)
+            return font
         if index.column() == 0 and role == Qt.ItemDataRole.ToolTipRole:
-            return f"{part.id} ({part.kind}); double-click to rename"
+            note = "; not drawn in this key view: it shows its guess (move it or Redraw to draw it here)" if self._guessed_here(part) else ""
+            clipped = f"; seen only {part.clip.mode} {part.clip.part}" if part.clip is not None else ""
+            return f"{part.id} ({part.kind}){clipped}; double-click to rename{note}"
+        if index.column() == 0 and role == CLIP_DEPTH_ROLE:
+            return self._clip_depth(part.id)
         if index.column() == 1 and role == Qt.ItemDataRole.CheckStateRole:
             return Qt.CheckState.Unchecked if part.hidden else Qt.CheckState.Checked
         if index.column() == 2 and role == Qt.ItemDataRole.CheckStateRole:
@@ -96,7 +155,7 @@ class PartsModel(QAbstractItemModel):
         if not index.isValid():
             return Qt.ItemFlag.ItemIsDropEnabled
         if index.internalId() != _PART:
-            return base
+            return base | Qt.ItemFlag.ItemIsUserCheckable if index.column() == 1 else base
         if index.column() == 0:
             return base | Qt.ItemFlag.ItemIsEditable | Qt.ItemFlag.ItemIsDragEnabled
         return base | Qt.ItemFlag.ItemIsUserCheckable
@@ -132,8 +191,13 @@ class PartsModel(QAbstractItemModel):
             self.editor.push(MoveItem(("parts",), part_id, target, "Reorder parts"))
         return False  # the model resets itself from the document; the view must not remove rows
 
+    def _guessed_here(self, part: Part) -> bool:
+        return self._here is not None and self._here not in part.views
+
     def setData(self, index: QModelIndex, value: Any, role: int = Qt.ItemDataRole.EditRole) -> bool:
-        if not index.isValid() or index.internalId() != _PART:
+        if index.isValid() and index.internalId() != _PART:
+            return self._set_view_visible(index, value, role)
+        if not index.isValid():
             return False
         part = self.part_at_row(index.row())
         if index.column() == 0 and role == Qt.ItemDataRole.EditRole:
@@ -152,15 +216,40 @@ class PartsModel(QAbstractItemModel):
         return False
 
 
+    def _set_view_visible(self, index: QModelIndex, value: Any, role: int) -> bool:
+        if index.column() != 1 or role != Qt.ItemDataRole.CheckStateRole:
+            return False
+        part = self.part_at_row(index.internalId() - 1)
+        view_id = self._views_of(part)[index.row()]
+        visible = Qt.CheckState(value) == Qt.CheckState.Checked
+        label = "Show here" if visible else "Hide here"
+        self.editor.push(SetValue(("parts", part.id, "views", view_id, "visible"), visible, label))
+        return True
+
+
+class ClipIndentDelegate(QStyledItemDelegate):
+    """Draws a clipped part's name indented by its clip depth, after an arrow down toward its
+    clip part (the display only: editing the name still edits the plain name)."""
+
+    def initStyleOption(self, option: QStyleOptionViewItem, index: QModelIndex) -> None:
+        super().initStyleOption(option, index)
+        depth = index.data(CLIP_DEPTH_ROLE) if index.internalId() == _PART else 0
+        if depth:
+            option.rect.adjust(CLIP_INDENT_PX * depth, 0, 0, 0)
+            option.text = "\u21b4 " + (option.text or "")
+
+
 class PartsDock(QWidget):
     """The tree and the Raise/Lower buttons; selection follows the editor both ways."""
 
-    def __init__(self, editor: Editor, turn_to_view) -> None:  # noqa: ANN001 - callable(view_id)
+    def __init__(self, editor: Editor, turn_to_view: Callable[[str], object]) -> None:
         super().__init__()
         self.editor = editor
         self.model = PartsModel(editor)
         self.tree = QTreeView()
         self.tree.setModel(self.model)
+        self.tree.setUniformRowHeights(True)  # no size hint asked of every row of a big model
+        self.tree.setItemDelegateForColumn(0, ClipIndentDelegate(self.tree))
         self.tree.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
         self.tree.setEditTriggers(QAbstractItemView.EditTrigger.DoubleClicked | QAbstractItemView.EditTrigger.EditKeyPressed)
         self.tree.setDragDropMode(QAbstractItemView.DragDropMode.InternalMove)
@@ -184,6 +273,9 @@ class PartsDock(QWidget):
         self.tree.selectionModel().selectionChanged.connect(self._tree_selection_changed)
         self.tree.doubleClicked.connect(self._double_clicked)
         self._turn_to_view = turn_to_view
+        self.context_actions: list = []  # QActions and QMenus for the context menu, set by the main window
+        self.tree.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
+        self.tree.customContextMenuRequested.connect(self._context_menu)
         self.model.modelReset.connect(self._show_editor_selection)
         editor.selectionChanged.connect(self._show_editor_selection)
 
@@ -201,6 +293,18 @@ class PartsDock(QWidget):
         for part_id in self.editor.selection:
             selection.select(self.model.index(self.model.row_of(part_id), 0), flags)
         self._syncing = False
+
+    def _context_menu(self, position: QPoint) -> None:
+        index = self.tree.indexAt(position)
+        if index.isValid() and index.internalId() == _PART:
+            part_id = self.model.part_at_row(index.row()).id
+            if part_id not in self.editor.selection:
+                self.editor.select([part_id])
+        menu = QMenu(self)
+        for item in self.context_actions:
+            menu.addMenu(item) if isinstance(item, QMenu) else menu.addAction(item)
+        self.context_menu = menu
+        menu.popup(self.tree.viewport().mapToGlobal(position))
 
     def _double_clicked(self, index: QModelIndex) -> None:
         if index.internalId() != _PART:

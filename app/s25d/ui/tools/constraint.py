@@ -11,9 +11,9 @@ from PyQt6.QtCore import QPointF, Qt
 from PyQt6.QtGui import QColor, QKeyEvent, QMouseEvent, QPainter, QPen
 
 from s25d.commands.operations import InsertItem
-from s25d.model.document import BezierPath, ShadingConstraint
+from s25d.model.document import BezierPath, ConstraintKind, ShadingConstraint
 from s25d.model.ids import unique_id
-from s25d.ui.tools.base import Tool
+from s25d.ui.tools.base import Tool, ToolHost
 
 MIN_STEP_PX = 3.0
 MAX_STROKE_POINTS = 24
@@ -26,9 +26,9 @@ class ConstraintTool(Tool):
     shortcut = "C"
     tooltip = "Shading constraint (C): draw a crease or ridge stroke inside the selected part; T toggles crease/ridge"
 
-    def __init__(self, viewport) -> None:  # noqa: ANN001
+    def __init__(self, viewport: ToolHost) -> None:
         super().__init__(viewport)
-        self.kind = "crease"
+        self.kind: ConstraintKind = "crease"
         self.stroke: list[tuple[float, float]] = []
         self.screen: list[tuple[float, float]] = []
         self.part_id: str | None = None
@@ -77,7 +77,7 @@ class ConstraintTool(Tool):
             constraint = ShadingConstraint(unique_id(f"{kind}-1", taken), BezierPath.from_polyline(points, closed=False), kind)
             return InsertItem(("parts", part_id, "views", view_id, "constraints"), constraint, label=f"Draw {kind}")
 
-        self.editor.edit_in_key_view(make)
+        self.editor.edit_in_key_view(make, adopt=[part_id])
 
     def key(self, event: QKeyEvent) -> bool:
         if event.key() == Qt.Key.Key_T:

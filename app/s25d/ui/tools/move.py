@@ -2,8 +2,10 @@
 
 A drag is one undo step (every mouse move pushes a command with the gesture's merge key;
 the stack merges them). Dragging a point on the curve carries its two tangent handles.
-Moving at an orientation that is not a key view first adds a key view there (the new key
-view and the drag are one undo step, a Qt undo macro).
+Moving at an orientation that is not a key view first adds a key view there, and moving a
+guess (a part not drawn in the key view here) first makes the guess its drawing there: the
+setup and the drag are one undo step (a Qt undo macro), made at the first movement, so a
+click that only selects changes nothing.
 """
 from __future__ import annotations
 
@@ -14,23 +16,17 @@ from PyQt6.QtGui import QKeyEvent, QMouseEvent
 from s25d.commands.operations import Command, Compound, SetValue
 from s25d.model.document import BezierPath
 from s25d.ui.geometry import constrain_to_axis
-from s25d.ui.tools.base import HANDLE_PICK_PX, PART_PICK_PX, Tool, modifiers
+from s25d.ui.tools.base import HANDLE_PICK_PX, PART_PICK_PX, Tool, ToolHost, modifiers
 
 PointRef = tuple[str, int, int]  # part id, path index, point index
 
 
-def pick_control_point(viewport, x: float, y: float) -> PointRef | None:  # noqa: ANN001
+def pick_control_point(viewport: ToolHost, x: float, y: float) -> PointRef | None:
     """The control point of a selected part (in the key view here) under pixel (x, y)."""
     editor = viewport.editor
-    here = editor.key_view_here()
-    if here is None:
-        return None
     best: tuple[float, PointRef] | None = None
     for part_id in editor.selection:
-        part_view = editor.doc.part(part_id).views.get(here.id)
-        if part_view is None:
-            continue
-        for path_index, path in enumerate(part_view.paths):
+        for path_index, path in enumerate(editor.paths_here(part_id)):
             screen = viewport.camera.to_screen(path.points)
             dist = np.hypot(screen[:, 0] - x, screen[:, 1] - y)
             i = int(np.argmin(dist)) if len(dist) else -1
@@ -60,12 +56,13 @@ class MoveTool(Tool):
     shortcut = "M"
     tooltip = "Move (M): drag a part, or a control point of the selected part; Shift keeps the move horizontal or vertical; Esc cancels the drag"
 
-    def __init__(self, viewport) -> None:  # noqa: ANN001
+    def __init__(self, viewport: ToolHost) -> None:
         super().__init__(viewport)
         self.merge_key: tuple | None = None
         self.start: tuple[float, float] = (0.0, 0.0)
         self.view_id = ""
         self.originals: dict[str, list[BezierPath]] = {}
+        self.parts: list[str] = []
         self.points: dict[tuple[str, int], set[int]] = {}
 
     def press(self, event: QMouseEvent) -> None:
@@ -82,11 +79,6 @@ class MoveTool(Tool):
                 self.editor.select([part_id])
             if locked:
                 return
-        if self.editor.key_view_here() is None:  # the new key view and the drag: one undo step
-            _, setup = self.editor.key_view_commands()
-            self.editor.begin_macro("Move")
-            self.editor.push(Compound(setup, label="Add key view"))
-        self.view_id = self.editor.key_view_here().id
         self.start = self.model_pos(event)
         self.merge_key = ("move", self.editor.begin_gesture())
         self.points = {}
@@ -98,20 +90,36 @@ class MoveTool(Tool):
             parts = {key[0] for key in self.points}
         else:
             parts = {pid for pid in self.editor.selection if not self.editor.doc.part(pid).locked}
+        self.parts = sorted(parts)
+        self.view_id = ""
+        self.originals = {}
+
+    def _set_up(self) -> bool:
+        """At the first movement: make the key view or adopt the guesses (one macro with the
+        drag), then take the paths to move. False when nothing here can move."""
+        view_id, setup = self.editor.setup_commands(self.parts)
+        if setup:
+            self.editor.begin_macro("Move")
+            self.editor.push(Compound(setup, label="Draw here" if self.editor.key_view_here() else "Add key view"))
+        self.view_id = view_id
+        doc = self.editor.doc
         self.originals = {
-            pid: [path.copy() for path in self.editor.doc.part(pid).views[self.view_id].paths]
-            for pid in parts
-            if self.view_id in self.editor.doc.part(pid).views
+            pid: [path.copy() for path in doc.part(pid).views[view_id].paths]
+            for pid in self.parts
+            if view_id in doc.part(pid).views
         }
+        return bool(self.originals)
 
     def move(self, event: QMouseEvent) -> None:
-        if self.merge_key is None or not self.originals:
+        if self.merge_key is None or not self.parts:
             return
         x, y = self.model_pos(event)
         delta = (x - self.start[0], y - self.start[1])
         shift, _ = modifiers(event)
         if shift:
             delta = constrain_to_axis(delta)
+        if not self.originals and (delta == (0.0, 0.0) or not self._set_up()):
+            return
         self.editor.push(self._command(np.array(delta)))
 
     def _command(self, delta: np.ndarray) -> Command:
@@ -131,11 +139,13 @@ class MoveTool(Tool):
         self.editor.end_macro()
         self.merge_key = None
         self.originals = {}
+        self.parts = []
 
     def key(self, event: QKeyEvent) -> bool:
         if event.key() == Qt.Key.Key_Escape and self.merge_key is not None:
             self.editor.cancel_gesture(self.merge_key)
             self.merge_key = None
             self.originals = {}
+            self.parts = []
             return True
         return False

@@ -14,7 +14,7 @@ from s25d.commands.operations import InsertItem
 from s25d.model.document import BezierPath, Part, PartView, Stroke
 from s25d.model.ids import unique_id
 from s25d.ui.geometry import sample_path
-from s25d.ui.tools.base import HANDLE_PICK_PX, Tool, screen_points
+from s25d.ui.tools.base import HANDLE_PICK_PX, Tool, ToolHost, screen_points
 
 FILL_PALETTE = [
     (0.91, 0.72, 0.55, 1.0),
@@ -52,7 +52,7 @@ class PenTool(Tool):
     shortcut = "P"
     tooltip = "Pen (P): click to place points, drag to pull tangents, click the first point to close; Enter ends an open curve, Esc cancels"
 
-    def __init__(self, viewport) -> None:  # noqa: ANN001
+    def __init__(self, viewport: ToolHost) -> None:
         super().__init__(viewport)
         self.anchors: list[tuple[float, float]] = []
         self.handles: list[tuple[float, float]] = []

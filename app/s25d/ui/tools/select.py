@@ -9,9 +9,7 @@ import numpy as np
 from PyQt6.QtCore import QRectF, Qt
 from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPen
 
-from s25d.ui.tools.base import PART_PICK_PX, Tool, modifiers
-
-CLICK_SLOP_PX = 3.0
+from s25d.ui.tools.base import CLICK_SLOP_PX, PART_PICK_PX, Tool, ToolHost, modifiers
 
 
 def combine(current: list[str], hits: list[str], shift: bool, ctrl: bool) -> list[str]:
@@ -30,7 +28,7 @@ class SelectTool(Tool):
     shortcut = "S"
     tooltip = "Select (S): click a part or drag a rubber band; Shift adds to the selection, Ctrl toggles"
 
-    def __init__(self, viewport) -> None:  # noqa: ANN001
+    def __init__(self, viewport: ToolHost) -> None:
         super().__init__(viewport)
         self.origin: tuple[float, float] | None = None
         self.corner: tuple[float, float] | None = None
