@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from PIL import Image, ImageSequence
-from synthetic_frames import SyntheticFrames
 
 from s25d.export.animation import AnimationWriteError, AnimationWriter, format_for_path, sequence_frame_path
 from s25d.export.turntable import TurntableOptions, over_background, render_turntable
+from synthetic_frames import SyntheticFrames
 
 
 def frames(count: int = 6) -> list[np.ndarray]:

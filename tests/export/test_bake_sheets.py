@@ -6,13 +6,15 @@ import json
 import numpy as np
 import pytest
 from PIL import Image
-from synthetic_frames import SyntheticFrames
 
 from s25d.errors import S25DFormatError
 from s25d.export.bake import BakeError, BakeOptions, bake_document
+from s25d.export.frames import pivot_of, snap_to_pixel
 from s25d.export.layout import SheetLayoutError, bleed_color
 from s25d.export.manifest import read_manifest
 from s25d.export.normal_maps import convert_normal_map
+from s25d.render.cpu.camera import Camera
+from synthetic_frames import SyntheticFrames
 
 
 def load(path) -> np.ndarray:
@@ -116,3 +118,90 @@ def test_read_manifest_names_the_faulty_field(tmp_path):
     result.manifest_path.write_text(json.dumps(manifest))
     with pytest.raises(S25DFormatError, match=r"thing\.json: frames\[2\]: rect .* outside"):
         read_manifest(result.manifest_path)
+
+
+@pytest.mark.parametrize(("engine", "green", "pivot"), [
+    ("godot3", "down", "ground"), ("godot4", "up", "ground"), ("unity", "up", "ground"), ("generic", "up", "origin"),
+])
+def test_engine_presets_set_green_colour_space_and_pivot(tmp_path, engine, green, pivot):
+    _options, source, result = bake(tmp_path, engine=engine)
+    manifest = json.loads(result.manifest_path.read_text())
+    assert manifest["engine"] == engine and manifest["normal_map"]["green"] == green and manifest["pivot_rule"] == pivot
+    assert manifest["color_space"] == {"color": "srgb", "albedo": "srgb", "normal": "linear", "depth": "linear"}
+    assert Image.open(result.sheets["color"]).info.get("srgb") == 0  # an sRGB chunk, perceptual
+    assert "srgb" not in Image.open(result.sheets["normal"]).info  # data, not colour
+    normal = load(result.sheets["normal"])
+    up = convert_normal_map(source.render(0, 0, 0, "normals"), 0, 0, "view", "up")
+    rect = manifest["frames"][0]
+    cell = normal[rect["y"] : rect["y"] + rect["h"], rect["x"] : rect["x"] + rect["w"]]
+    assert np.array_equal(cell[..., 1], up[..., 1] if green == "up" else 255 - up[..., 1])
+
+
+def test_explicit_options_win_over_the_engine_preset(tmp_path):
+    _options, _source, result = bake(tmp_path, engine="godot3", normal_green="up", pivot="centre", color_space="linear")
+    manifest = result.manifest
+    assert manifest["normal_map"]["green"] == "up" and manifest["pivot_rule"] == "centre"
+    assert manifest["color_space"]["color"] == "linear" and manifest["color_space"]["normal"] == "linear"
+    assert "srgb" not in Image.open(result.sheets["color"]).info
+
+
+def test_linear_colour_space_decodes_the_srgb_values(tmp_path):
+    (tmp_path / "s").mkdir()
+    (tmp_path / "l").mkdir()
+    _options, _source, srgb = bake(tmp_path / "s", color_space="srgb", bleed=False)
+    _options, _source, linear = bake(tmp_path / "l", color_space="linear", bleed=False)
+    a, b = load(srgb.sheets["albedo"]).astype(np.float64), load(linear.sheets["albedo"]).astype(np.float64)
+    assert np.array_equal(a[..., 3], b[..., 3])
+    c = a[..., :3] / 255.0
+    expected = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4) * 255.0
+    assert np.abs(b[..., :3] - expected).max() <= 0.5
+    assert (b[..., :3] <= a[..., :3]).all() and (b[..., :3] < a[..., :3]).any()
+
+
+def test_pivots_are_whole_pixels_with_the_ground_under_the_origin(tmp_path):
+    points = {}
+    for rule in ("origin", "ground", "centre"):
+        (tmp_path / rule).mkdir()
+        _options, source, result = bake(tmp_path / rule, pivot=rule)
+        manifest = result.manifest
+        points[rule] = (manifest["pivot"]["x"], manifest["pivot"]["y"])
+        assert all(isinstance(v, int) for v in points[rule])
+        assert manifest["origin"] == {"x": 12, "y": 12}
+        assert manifest["pivot_normalized"] == {"x": round(points[rule][0] / 24, 6), "y": round(1 - points[rule][1] / 20, 6)}
+    covered = SyntheticFrames(24, 20).render(0, 0, 0, "color")[..., 3] >= 128
+    rows, cols = np.nonzero(covered)
+    assert points["origin"] == (12, 12)
+    assert points["ground"] == (12, rows.max() + 1)  # the bottom edge of the lowest covered row
+    assert points["centre"] == (round((cols.min() + cols.max() + 1) / 2), round((rows.min() + rows.max() + 1) / 2))
+
+
+def test_unknown_engine_pivot_and_colour_space_are_one_line_errors(tmp_path):
+    with pytest.raises(BakeError, match=r"^--engine godot: choose from godot3, godot4, unity, generic$"):
+        bake(tmp_path, engine="godot")
+    with pytest.raises(BakeError, match=r"^--pivot feet: choose from origin, ground, centre$"):
+        bake(tmp_path, pivot="feet")
+    with pytest.raises(BakeError, match=r"^--color-space rgb: choose from srgb, linear$"):
+        bake(tmp_path, color_space="rgb")
+    with pytest.raises(BakeError, match=r"^--maps shade: choose from color,albedo,normal,depth$"):
+        bake(tmp_path, maps=("shade",))
+    with pytest.raises(BakeError, match=r"^--depth-bits 12: choose from 8, 16$"):
+        bake(tmp_path, depth_bits=12)
+
+
+def test_depth_sheet_in_8_bits_is_8_bit_gray(tmp_path):
+    _options, _source, result = bake(tmp_path, depth_bits=8)
+    image = Image.open(result.sheets["depth"])
+    assert image.mode == "L" and result.manifest["depth"]["bits"] == 8
+    values = np.asarray(image)
+    assert values.max() == 255 and values.min() == 0 and 1 in values
+
+
+@pytest.mark.parametrize(("center", "scale", "size"), [((0.3, 0.77), 3.3, (97, 64)), ((-12.5, 40.1), 0.8035, (256, 256))])
+def test_the_camera_moves_less_than_half_a_pixel_to_put_the_origin_on_a_pixel_corner(center, scale, size):
+    camera = Camera(center, scale, *size)
+    snapped = snap_to_pixel(camera)
+    x, y = pivot_of(snapped)
+    assert x == pytest.approx(round(x), abs=1e-9) and y == pytest.approx(round(y), abs=1e-9)
+    shift = (np.asarray(snapped.center) - np.asarray(camera.center)) * scale
+    assert (np.abs(shift) <= 0.5 + 1e-9).all()
+    assert (snapped.scale, snapped.width, snapped.height) == (camera.scale, camera.width, camera.height)

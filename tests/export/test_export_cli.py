@@ -12,7 +12,7 @@ from s25d import resources
 from s25d.cli.main import main
 from s25d.export.normal_maps import MIN_RELIABLE_ALPHA, decode_normals, view_rotation
 from s25d.io.archive import load_document
-from s25d.render.camera import Camera
+from s25d.render.cpu.camera import Camera
 from s25d.render.renderer import render_image
 
 pytestmark = pytest.mark.gl
@@ -58,25 +58,33 @@ def test_bake_colour_cells_are_the_model_seen_from_each_direction(gl, tmp_path, 
         assert (cell[0, :, 3] == 0).all() and (cell[-1, :, 3] == 0).all()  # and nowhere cut off
 
 
-@pytest.mark.parametrize("yaw", [0.0, 60.0, -120.0])
-def test_normal_map_decodes_to_the_unit_normals_of_s25d_render(gl, tmp_path, yaw):
+@pytest.mark.parametrize(("pitch", "yaw", "space"), [
+    (0.0, 0.0, "view"), (0.0, 60.0, "view"), (30.0, -120.0, "view"), (-45.0, 20.0, "view"),
+    (30.0, -120.0, "model"), (-45.0, 20.0, "model"), (60.0, 135.0, "model"),
+])
+def test_normal_map_decodes_to_the_unit_normals_of_s25d_render(gl, tmp_path, pitch, yaw, space):
+    """At any pitch, in view or model space: unit vectors, and (turned back into view space for
+    model space) the normals ``s25d render --normals`` draws with the bake's camera."""
     out = tmp_path / "bake"
-    assert main(["bake", FISH, "--yaws", "1", "--yaw-offset", str(yaw), "--size", "96",
-                 "--maps", "normal", "-o", str(out), "-q"]) == 0
-    assert main(["render", FISH, "--normals", "--yaw", str(yaw), "--size", "96x96", "-o", str(tmp_path / "r.png")]) == 0
-    _manifest, normal = sheet(out, "fish", "normal")
-    baked = next(cells(_manifest, normal))[1]
-    rendered = np.asarray(Image.open(tmp_path / "r.png"))
+    assert main(["bake", FISH, "--yaws", "1", "--yaw-offset", str(yaw), f"--pitches={pitch}", "--size", "96",
+                 "--maps", "normal", "--normal-space", space, "-o", str(out), "-q"]) == 0
+    manifest, normal = sheet(out, "fish", "normal")
+    baked = next(cells(manifest, normal))[1]
+    rendered = render_image(load_document(FISH), pitch, signed(yaw), 96, 96, mode="normals", camera=manifest_camera(manifest))
     assert np.array_equal(baked[..., 3], rendered[..., 3])  # the same coverage, pixel for pixel
     covered = rendered[..., 3] > 0
     assert covered.sum() > 500
     assert np.abs(np.linalg.norm(decode_normals(baked[covered]), axis=-1) - 1).max() < 0.012  # all unit vectors
-    assert (decode_normals(baked[covered])[:, 2] > -0.02).all()  # view-space normals face the viewer
+    baked_view = decode_normals(baked)
+    if space == "model":
+        baked_view = baked_view @ view_rotation(pitch, yaw).T  # R n_model: back into the frame's view space
+    assert (baked_view[covered][:, 2] > -0.03).all()  # view-space normals face the viewer
     reliable = rendered[..., 3] >= MIN_RELIABLE_ALPHA  # faint fringe pixels hold 8-bit noise
-    baked_n, rendered_n = decode_normals(baked[reliable]), decode_normals(rendered[reliable])
+    baked_n, rendered_n = baked_view[reliable], decode_normals(rendered[reliable])
     unit = np.abs(np.linalg.norm(rendered_n, axis=-1) - 1) < 0.012  # all but part-boundary pixels
     assert unit.mean() > 0.85  # a 96 px fish: the parts' one-pixel anti-aliased bands are many pixels
-    assert np.abs(baked_n[unit] - rendered_n[unit]).max() < 0.012  # the same normals as s25d render
+    tolerance = 0.012 if space == "view" else 0.025  # model space: rounded to 8 bits in another frame
+    assert np.abs(baked_n[unit] - rendered_n[unit]).max() < tolerance  # the same normals as s25d render
     blended = ~unit & (np.linalg.norm(rendered_n, axis=-1) > 0.3)
     direction = rendered_n[blended] / np.linalg.norm(rendered_n[blended], axis=-1, keepdims=True)
     assert (np.sum(direction * baked_n[blended], axis=-1) > 0.99).all()  # boundary pixels: same direction

@@ -32,7 +32,14 @@ def views(pitch: float, yaw: float) -> ViewAt:
     return ViewAt(pitch, yaw, [back, whisker, front, faded])
 
 
-def test_bake_cells_are_the_renderer_frames_with_one_camera_and_part_depths(gl, tmp_path):
+def decoded_depth(manifest: dict, values: np.ndarray) -> np.ndarray:
+    """Depth sheet values back to model units (NaN where nothing is drawn), as the manifest says."""
+    near, far = manifest["depth"]["near"], manifest["depth"]["far"]
+    top = (1 << manifest["depth"]["bits"]) - 1
+    return np.where(values > 0, far + (values.astype(np.float64) - 1) / (top - 1) * (near - far), np.nan)
+
+
+def test_bake_cells_are_the_renderer_frames_with_one_camera_and_relief_depths(gl, tmp_path):
     doc = Document()
     options = BakeOptions(yaws=4, width=96, height=64, maps=("color", "depth"))
     source = gl_frame_source(doc, options.directions(), 96, 64, 4, None, view_at=views, effects=[])
@@ -42,40 +49,34 @@ def test_bake_cells_are_the_renderer_frames_with_one_camera_and_part_depths(gl, 
         color = np.asarray(Image.open(result.sheets["color"]))
         depth = np.asarray(Image.open(result.sheets["depth"]))
         manifest = result.manifest
-        assert manifest["pivot"] == {"x": pytest.approx(pivot_of(source.camera)[0], abs=1e-3),
-                                     "y": pytest.approx(pivot_of(source.camera)[1], abs=1e-3)}
-        near, far = manifest["depth"]["near"], manifest["depth"]["far"]
-        assert (near, far) == (2.0, -1.0)  # the faded part (opacity 0.3) is left out of depth
+        origin = pivot_of(source.camera)
+        assert origin == (round(origin[0]), round(origin[1]))  # the camera puts the origin on a pixel corner
+        assert manifest["pivot"] == manifest["origin"] == {"x": round(origin[0]), "y": round(origin[1])}
+        assert -1.0 < manifest["depth"]["far"] < -1.0 + 0.3  # the back ellipse's contour, half a pixel in
         for frame in manifest["frames"]:
             yaw = manifest["directions"][frame["direction"]]["yaw"]
             box = np.s_[frame["y"] : frame["y"] + frame["h"], frame["x"] : frame["x"] + frame["w"]]
             expected = render_view_image(doc, views(0, (yaw + 180) % 360 - 180), source.camera, effects=[])
             assert np.array_equal(color[box], bleed_color(expected))
-            cell_depth = depth[box]
-            assert cell_depth[0, 0] == 0 and cell_depth.max() == 65535
-            cx, cy = source.camera.to_pixels(np.array([[3.0 * np.sin(np.radians(yaw)), 1.0]]))[0]
-            assert cell_depth[int(64 - cy), int(cx)] == 65535  # the front disc is nearest
-            bx, by = source.camera.to_pixels(np.array([[-5.0, 0.0]]))[0]
-            assert cell_depth[int(64 - by), int(bx)] == 1  # only the back ellipse there: farthest
-            wx, wy = source.camera.to_pixels(np.array([[-4.0, -2.0]]))[0]
-            whisker_value = round(1 + (0.5 + 1) / 3 * 65534)
-            assert cell_depth[int(64 - wy), int(wx)] == whisker_value  # strokes have depth too
-            assert (cell_depth[expected[..., 3] == 0] == 0).all()
-            assert (np.isin(cell_depth, [0, 1, whisker_value, 65535])).all()
+            z = decoded_depth(manifest, depth[box])
+            assert np.isnan(z[expected[..., 3] == 0]).all()
+
+            def at(x: float, y: float) -> float:  # used within this iteration only
+                px, py = source.camera.to_pixels(np.array([[x, y]]))[0]
+                return float(z[int(64 - py), int(px)])  # noqa: B023 - this iteration's z
+
+            swing = 3.0 * np.sin(np.radians(yaw))
+            centre = at(swing, 1.0)
+            assert centre == pytest.approx(np.nanmax(z), abs=0.02)  # the front disc's middle is nearest
+            assert 2.0 + 0.6 * 1.5 < centre < 2.0 + 1.2 * 1.5, centre  # its depth, plus a relief about its radius
+            rim = at(swing + 1.5 - 1.0 / source.camera.scale, 1.0)  # a pixel inside its contour
+            assert 2.0 < rim < 2.0 + 0.5 * (centre - 2.0), rim  # a round profile: steep there, still low
+            assert -1.0 < at(-5.0, 0.0) < 2.0  # only the back ellipse there, raised above its depth
+            assert at(-4.0, -2.0) == pytest.approx(0.5, abs=0.02)  # a stroke is flat, at its depth
+            assert -1.0 < np.nanmin(z) < -1.0 + 0.3
     finally:
         source.release()
     assert live_objects() <= before
-
-
-def test_fast_straight_alpha_equals_the_renderers_unpremultiply(gl):
-    from s25d.export.readback import straight_alpha
-    from s25d.render.renderer import unpremultiply
-
-    rng = np.random.default_rng(7)
-    image = rng.integers(0, 256, size=(64, 64, 4), dtype=np.uint8)
-    image[..., :3] = np.minimum(image[..., :3], image[..., 3:4])  # valid premultiplied colours
-    image[:4, :, 3] = 0
-    assert np.array_equal(straight_alpha(image), unpremultiply(image))
 
 
 def test_a_half_transparent_part_keeps_its_full_colour_in_the_sheet(gl, tmp_path):

@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 import re
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from PIL import Image, PngImagePlugin
@@ -86,7 +86,7 @@ def _check_folder(path: Path) -> None:
         raise AnimationWriteError(f"{path}: folder {folder} does not exist")
 
 
-def _save(path: Path, picture: Image.Image, **params: object) -> None:
+def _save(path: Path, picture: Image.Image, **params: Any) -> None:  # Pillow's writer options
     """Save through a temporary file and rename, so a reader never sees half a file."""
     _check_folder(path)
     temporary = path.with_name(path.name + ".tmp")
@@ -117,11 +117,17 @@ def write_apng(path: Path, frames: list[np.ndarray], fps: float, loop: int = 0) 
     )
 
 
-def write_png(path: Path, image: np.ndarray) -> None:
-    """One PNG, written atomically: RGBA (straight alpha), RGB, or 16-bit gray (uint16)."""
-    if image.dtype == np.uint16:
+def write_png(path: Path, image: np.ndarray, srgb: bool = False) -> None:
+    """One PNG, written atomically: RGBA (straight alpha), RGB, or gray (uint16 or (H, W, 1) uint8).
+
+    ``srgb`` marks the file's colours as sRGB (an ``sRGB`` chunk, perceptual intent)."""
+    if image.ndim == 3 and image.shape[2] == 1:
         image = image.reshape(image.shape[0], image.shape[1])
-    _save(path, Image.fromarray(np.ascontiguousarray(image)), format="PNG")
+    info = None
+    if srgb:
+        info = PngImagePlugin.PngInfo()
+        info.add(b"sRGB", b"\x00")
+    _save(path, Image.fromarray(np.ascontiguousarray(image)), format="PNG", pnginfo=info)
 
 
 class AnimationWriter:

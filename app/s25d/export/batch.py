@@ -60,7 +60,7 @@ class _Tally:
 
     def __init__(self, models: Sequence[str], progress: ProgressFn | None) -> None:
         self.progress = progress
-        self.done = {model: 0 for model in models}
+        self.done = dict.fromkeys(models, 0)
         self.total: dict[str, int] = {}
 
     def update(self, model: str, done: int, total: int) -> bool:
@@ -149,7 +149,9 @@ def _run_spawned(task: ModelTask, models: list[str], jobs: int, tally: _Tally) -
                 process.start()
                 sender.close()
                 running[receiver] = (model, process)
-            for conn in wait(list(running)):
+            for ready in wait(list(running)):
+                assert isinstance(ready, Connection)  # wait() hands back the objects it was given
+                conn = ready
                 model, process = running[conn]
                 if _handle_message(conn, model, process, tally, report):
                     conn.close()

@@ -5,9 +5,13 @@ camera each time, and knows the pivot (where the model's origin lands in the cel
 GL one fits its camera to the union of the model's bounds over all requested directions,
 so nothing is cut off and a sprite keeps its size and place as it turns.
 
-Modes: ``"color"`` and ``"normals"`` give (H, W, 4) uint8 straight-alpha images as
-``s25d.render.renderer.render_image`` does; ``"depth"`` gives (H, W) float32, the view
-depth z' in model units (larger is nearer), NaN where nothing is drawn.
+Modes: ``"color"``, ``"albedo"`` and ``"normals"`` give (H, W, 4) uint8 straight-alpha images
+as ``s25d.render.renderer.render_image`` does; ``"depth"`` gives (H, W) float32, the view
+depth in model units (larger is nearer: each part's depth z' plus its relief), NaN where
+nothing is drawn.
+
+The camera is moved by less than a pixel so that the model's origin falls on a pixel corner
+(``snap_to_pixel``): the pivot is then whole pixels and the cells need no resampling.
 """
 from __future__ import annotations
 
@@ -17,7 +21,9 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from s25d.export.depth import relief_depth
 from s25d.export.manifest import Direction
+from s25d.export.normal_maps import convert_normal_map, decode_normals
 from s25d.model.document import Stroke
 
 
@@ -35,6 +41,14 @@ def union_bounds(boxes: Sequence[tuple[float, float, float, float]]) -> tuple[fl
     """The smallest (xmin, ymin, xmax, ymax) holding every box."""
     array = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
     return float(array[:, 0].min()), float(array[:, 1].min()), float(array[:, 2].max()), float(array[:, 3].max())
+
+
+def snap_to_pixel(camera: Any) -> Any:
+    """``camera`` moved by less than a pixel so that the view-plane origin lands on a pixel corner."""
+    x, y = camera.to_pixels(np.zeros((1, 2)))[0]
+    dx, dy = round(x) - x, round(y) - y
+    cx, cy = camera.center
+    return replace(camera, center=(cx - dx / camera.scale, cy - dy / camera.scale))
 
 
 def pivot_of(camera: Any) -> tuple[float, float]:
@@ -87,29 +101,37 @@ class GLFrameSource:
     def render(self, pitch: float, yaw: float, time: float, mode: str) -> np.ndarray:
         view = self.view_at(pitch, (yaw + 180.0) % 360.0 - 180.0)
         if mode == "depth":
-            return self._render_depth(view)
+            return self._render_depth(view, time)
         return self._draw(self._renderer(self.samples), self.doc, view, time, mode)
 
     def _draw(self, renderer: Any, doc: Any, view: Any, time: float, mode: str) -> np.ndarray:
-        from s25d.export.readback import Readback
+        from s25d.render.gl.readback import Readback
 
         if self._readback is None:
-            self._readback = Readback(self.camera.width, self.camera.height)
+            self._readback = Readback(self.camera.width, self.camera.height, "export readback")
         renderer.render(doc, view, self.camera, framebuffer=self._readback.framebuffer, time=time, mode=mode)
         return self._readback.read()
 
-    def _render_depth(self, view: Any) -> np.ndarray:
-        """Per-pixel depth z' of the front-most part (fills and strokes; parts faded below half
-        opacity are left out): each part drawn solid in a colour that is its index (24 bits),
-        without anti-aliasing so no two indices blend, then looked up."""
+    def _render_depth(self, view: Any, time: float) -> np.ndarray:
+        """Per-pixel depth: the front-most part's depth z' plus its relief (``export.depth``),
+        from the part labels and the normal field of this view."""
+        labels, depths = self._part_labels(view)
+        normals = decode_normals(convert_normal_map(self._draw(self._renderer(self.samples), self.doc, view, time, "normals"), 0.0, 0.0))
+        return relief_depth(labels, depths, normals, float(self.camera.scale))
+
+    def _part_labels(self, view: Any) -> tuple[np.ndarray, np.ndarray]:
+        """The front-most part at each pixel (fills and strokes; parts faded below half opacity are
+        left out) as labels 1.. (0: none), and each label's depth z' (index 0 unused): each part
+        drawn solid in a colour that is its index (24 bits), without anti-aliasing so no two
+        indices blend, then looked up."""
         keep = [shape for shape in view.shapes if shape.opacity >= 0.5]
         coded = [_index_coded(shape, i + 1) for i, shape in enumerate(keep)]
         doc = replace(self.doc, background=(0.0, 0.0, 0.0, 0.0)) if self.doc is not None else self.doc
         image = self._draw(self._renderer(0), doc, replace(view, shapes=coded), 0.0, "color")
         index = (image[..., 0].astype(np.int64) << 16) | (image[..., 1].astype(np.int64) << 8) | image[..., 2]
-        depths = np.array([np.nan] + [float(shape.depth) for shape in keep], dtype=np.float32)
+        depths = np.array([np.nan] + [float(shape.depth) for shape in keep], dtype=np.float64)
         index[(image[..., 3] < 255) | (index > len(keep))] = 0
-        return depths[index]
+        return index, depths
 
     def camera_info(self) -> dict[str, Any]:
         return {"center": [float(c) for c in self.camera.center], "pixels_per_unit": float(self.camera.scale)}
@@ -153,7 +175,7 @@ def fitted_camera(
 ) -> Any:
     """A camera that shows the model whole in every direction (``margin`` None: the renderer's
     own, so a one-direction export frames the model exactly as ``s25d render`` does)."""
-    from s25d.render.camera import fit_camera
+    from s25d.render.cpu.camera import fit_camera
 
     boxes = [view_at(d.pitch, (d.yaw + 180.0) % 360.0 - 180.0).bounds() for d in directions]
     if margin is None:
@@ -173,5 +195,5 @@ def gl_frame_source(
 ) -> GLFrameSource:
     """The default frame source of an export: the GL renderer, camera fitted to all directions."""
     view_at = view_at or (lambda pitch, yaw: _interpolate(doc, pitch, yaw))
-    camera = fitted_camera(view_at, directions, width, height, margin)
+    camera = snap_to_pixel(fitted_camera(view_at, directions, width, height, margin))
     return GLFrameSource(doc, camera, samples, view_at=view_at, **kwargs)

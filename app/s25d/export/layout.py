@@ -4,7 +4,7 @@ Every cell has a gutter of ``padding`` pixels on each side, so two neighbouring 
 ``2 * padding`` apart and the outer cells are ``padding`` from the sheet's edge. With
 ``extrude`` on, the gutter repeats the cell's edge pixels: a bilinear or mipmapped lookup
 near a cell's border then reads the cell's own colours, never its neighbour's (what
-TexturePacker calls extrusion). Colour, normal and depth sheets share one layout, so a
+TexturePacker calls extrusion). Colour, albedo, normal and depth sheets share one layout, so a
 frame rect in the manifest addresses the same pixels in each of them.
 
 Images are numpy arrays (H, W, C), row 0 at the top, as the renderer returns them.
@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 from scipy import ndimage
 
 from s25d.errors import S25DError
@@ -127,10 +128,10 @@ class SheetCanvas:
     """One sheet being filled cell by cell (so a bake never holds every frame at once)."""
 
     def __init__(
-        self, layout: SheetLayout, channels: int = 4, dtype: type = np.uint8, fill: float | tuple[float, ...] = 0
+        self, layout: SheetLayout, channels: int = 4, dtype: npt.DTypeLike = np.uint8, fill: float | tuple[float, ...] = 0
     ) -> None:
         self.layout = layout
-        self.pixels = np.full((layout.height, layout.width, channels), fill, dtype=dtype)
+        self.pixels: np.ndarray = np.full((layout.height, layout.width, channels), fill, dtype=dtype)
 
     def put(self, index: int, image: np.ndarray) -> None:
         """Write ``image`` (cell-sized, same channels) into cell ``index`` and its gutter."""

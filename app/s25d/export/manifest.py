@@ -2,8 +2,9 @@
 
 Format ``s25d-sprite-sheet`` version 1 (documented in docs/USER_GUIDE.md, "Exporting
 sprites and turntables"). Rects are pixels from the sheet's top-left corner, gutter
-excluded; the pivot (the model's origin) is the same point of every cell because every
-direction is rendered with one camera. ``read_manifest`` checks what a reader relies on
+excluded; the pivot (the model's origin, its ground point or its centre: ``export.pivots``)
+is the same whole-pixel point of every cell because every direction is rendered with one
+camera. ``read_manifest`` checks what a reader relies on
 and names the file and field of anything wrong.
 """
 from __future__ import annotations
@@ -54,14 +55,19 @@ def build_manifest(
     sheets: dict[str, str],
     fps: float,
     frame_count: int,
-    pivot: tuple[float, float],
+    points: dict[str, tuple[int, int]],
+    pivot_rule: str,
     camera: dict[str, Any],
     normal_space: str,
     normal_green: str,
     depth_range: tuple[float, float] | None,
+    depth_bits: int = 16,
     color_bleed: bool = False,
+    engine: str = "generic",
+    color_space: str = "srgb",
 ) -> dict[str, Any]:
-    """The manifest as a JSON-ready dict; ``pivot`` is in cell pixels, y down."""
+    """The manifest as a JSON-ready dict; ``points`` (origin, ground, centre) are whole cell
+    pixels, y down, and ``pivot`` is the one ``pivot_rule`` names."""
     frames = []
     for index, cell in enumerate(cells):
         rect = layout.rect(index)
@@ -77,12 +83,15 @@ def build_manifest(
                 "h": rect.h,
             }
         )
+    pivot = points[pivot_rule]
     manifest: dict[str, Any] = {
         "format": FORMAT_NAME,
         "version": FORMAT_VERSION,
         "generator": f"s25d {s25d.__version__}",
         "model": model,
+        "engine": engine,
         "sheets": dict(sheets),
+        "color_space": {kind: (color_space if kind in ("color", "albedo") else "linear") for kind in sheets},
         "size": {"w": layout.width, "h": layout.height},
         "cell": {"w": layout.cell_width, "h": layout.cell_height},
         "grid": {"columns": layout.columns, "rows": layout.rows},
@@ -90,11 +99,15 @@ def build_manifest(
         "extrude": layout.extrude,
         "alpha": "straight",
         "color_bleed": color_bleed,
-        "pivot": {"x": round(pivot[0], 3), "y": round(pivot[1], 3)},
+        "pivot_rule": pivot_rule,
+        "pivot": {"x": pivot[0], "y": pivot[1]},
         "pivot_normalized": {
             "x": round(pivot[0] / layout.cell_width, 6),
             "y": round(1.0 - pivot[1] / layout.cell_height, 6),
         },
+        "origin": {"x": points["origin"][0], "y": points["origin"][1]},
+        "ground": {"x": points["ground"][0], "y": points["ground"][1]},
+        "centre": {"x": points["centre"][0], "y": points["centre"][1]},
         "camera": camera,
         "normal_map": {"space": normal_space, "green": normal_green, "encoding": "rgb = round((n + 1) * 127.5)"},
         "fps": fps,
@@ -105,10 +118,12 @@ def build_manifest(
         "frames": frames,
     }
     if depth_range is not None:
+        top = (1 << depth_bits) - 1
         manifest["depth"] = {
             "near": depth_range[1],
             "far": depth_range[0],
-            "encoding": "16-bit gray: 65535 at near, 1 at far, linear in model units; 0 where nothing is drawn",
+            "bits": depth_bits,
+            "encoding": f"{depth_bits}-bit gray: {top} (white) at near, 1 at far, linear in model units; 0 where nothing is drawn",
         }
     return manifest
 

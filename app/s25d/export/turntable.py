@@ -9,7 +9,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -17,6 +16,7 @@ from s25d.errors import S25DError
 from s25d.export.animation import AnimationWriter, format_for_path
 from s25d.export.frames import FrameSource, gl_frame_source
 from s25d.export.manifest import Direction
+from s25d.model.document import Document
 
 ProgressFn = Callable[[int, int], bool]
 
@@ -40,6 +40,8 @@ class TurntableOptions:
     margin: float | None = None
     background: tuple[float, float, float, float] | None = None
     matte: tuple[int, int, int] = (255, 255, 255)
+    shadows: bool = False  # every light casts shadows (--shadows)
+    light: tuple[float, float, float] | None = None  # one view-space light for the model's (--light)
 
     def directions(self) -> list[Direction]:
         sign = -1.0 if self.clockwise else 1.0
@@ -77,7 +79,7 @@ def over_background(frame: np.ndarray, background: tuple[float, float, float, fl
 
 
 def render_turntable(
-    doc: Any,
+    doc: Document,
     output: str | Path,
     options: TurntableOptions = TurntableOptions(),
     progress: ProgressFn | None = None,
@@ -113,6 +115,8 @@ def _render_frames(
 def turntable_file(model: str, progress: ProgressFn | None = None, *, output: str, options: TurntableOptions) -> TurntableResult:
     """Load a .s25d file and write its turntable; ``{name}`` in ``output`` is the file stem (a batch task)."""
     from s25d.io.archive import load_document
+    from s25d.model.document import with_lights
 
     doc = load_document(Path(model))
+    doc = with_lights(doc, options.shadows, options.light)
     return render_turntable(doc, output.replace("{name}", Path(model).stem), options, progress)
