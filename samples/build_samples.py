@@ -16,9 +16,9 @@ from __future__ import annotations
 import io
 import math
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -370,7 +370,8 @@ def head() -> Document:
     materials = [
         Material("skin", "s25d.cartoon", "Toon skin", {"color": [0.98, 0.82, 0.68, 1.0], "shadow_color": [0.82, 0.58, 0.5, 1.0]}),
         Material("hair", "s25d.hatch_screen", "Inked hair", {"paper": [0.5, 0.33, 0.22, 1.0]}),
-        Material("eye", "s25d.phong", "Eye white", {"color": [0.97, 0.97, 0.95, 1.0]}), Material("shiny", "s25d.phong", "Shiny", {"color": [0.95, 0.72, 0.6, 1.0]}),
+        Material("eye", "s25d.phong", "Eye white", {"color": [0.97, 0.97, 0.95, 1.0]}),
+        Material("shiny", "s25d.phong", "Shiny", {"color": [0.95, 0.72, 0.6, 1.0]}),
         Material("lips", "s25d.phong", "Lips", {"color": [0.8, 0.35, 0.35, 1.0]}),
         Material("neck", "s25d.gooch", "Neck", {"color": [0.98, 0.82, 0.68, 1.0]}), Material("ink", "s25d.solid", "Ink"),
     ]

@@ -8,9 +8,9 @@ os.environ.setdefault("S25D_GL_DEBUG", "1")  # PyOpenGL error checking on in tes
 os.environ.setdefault("S25D_DISABLE_PLUGINS", "third-party")  # tests never autoload third-party plugins
 os.environ.setdefault("QT_XCB_GL_INTEGRATION", "xcb_egl")
 
-import pytest  # noqa: E402
+import pytest
 
-from s25d.render.gl import platform as _platform  # noqa: E402,F401
+from s25d.render.gl import platform as _platform  # noqa: F401
 
 ARTIFACTS = Path(__file__).parent.parent / "test-artifacts"
 

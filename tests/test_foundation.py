@@ -23,7 +23,7 @@ def test_help_lists_subcommands(capsys):
 
 def test_every_subcommand_has_help(capsys):
     parser = build_parser()
-    names = [a for a in parser._subparsers._group_actions[0].choices]  # noqa: SLF001
+    names = list(parser._subparsers._group_actions[0].choices)
     assert "edit" in names
     for name in names:
         with pytest.raises(SystemExit) as exit_info:
@@ -110,8 +110,8 @@ def test_non_editable_install_works(tmp_path):
     out_png = tmp_path / "bunny.png"
     subprocess.run([s25d_exe, "render", where[1], "--size", "160x120", "-o", str(out_png)],
                    check=True, cwd=tmp_path, env=env, capture_output=True, text=True)
-    from PIL import Image
     import numpy as np
+    from PIL import Image
 
     image = np.asarray(Image.open(out_png).convert("RGBA"))
     assert image.shape == (120, 160, 4)

@@ -72,6 +72,24 @@ def test_bench_json_reports_every_field():
     assert {f"{effect} fps" for effect in BUILTIN_EFFECTS} <= names
     assert all(isinstance(target["met"], bool) for target in report["targets"])
     assert report["load_average"]["start"] and report["load_average"]["end"]
+    assert report["normal_field"] is None, "each part keeps its own field unless asked"
+
+
+@pytest.mark.gl
+def test_bench_puts_every_part_on_the_normal_field_asked_for():
+    env = dict(os.environ, S25D_GL_DEBUG="0")
+    result = subprocess.run(
+        [sys.executable, "-m", "s25d.cli.main", "bench", "--frames", "2", "--warmup", "0", "--size", "160x120",
+         "--no-sweeps", "--normal-field", "shape-aware", "--json"],
+        capture_output=True, text=True, timeout=240, env=env,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "normal field: shape-aware on every part" in result.stderr
+    report = json.loads(result.stdout)
+    assert report["normal_field"] == "shape-aware"
+    for row in report["effects"]:
+        assert "error" not in row, row
+        assert row["frames"] == 2 and row["fps"] > 0 and row["drawn_fraction"] > 0.05
 
 
 def test_bench_rejects_a_bad_size_in_one_line():
@@ -88,3 +106,29 @@ def test_bench_names_a_missing_model(tmp_path):
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 1
     assert result.stderr.strip() == f"s25d: {missing}: no such model file"
+
+
+@pytest.mark.gl
+def test_bench_only_shadows_runs_table_c_and_judges_its_target_alone():
+    env = dict(os.environ, S25D_GL_DEBUG="0")
+    result = subprocess.run(
+        [sys.executable, "-m", "s25d.cli.main", "bench", "--frames", "2", "--warmup", "0", "--size", "160x120",
+         "--only", "shadows", "--json"],
+        capture_output=True, text=True, timeout=240, env=env,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    report = json.loads(result.stdout)
+    assert report["tables"] == ["shadows"] and report["effects"] == [] and report["shaded_parts"] == {}
+    assert report["sweeps"] == {}, "--only runs no sweeps"
+    assert [(row["scenario"], row["shadows"]) for row in report["shadows"]] == [("phong", False), ("phong + shadows", True)]
+    for row in report["shadows"]:
+        assert "error" not in row and row["frames"] == 2 and row["fps"] > 0, row
+    assert [target["name"] for target in report["targets"]] == ["one shadow-casting light / no shadows frame time (Phong)"]
+
+
+def test_bench_rejects_an_unknown_table_in_one_line():
+    result = subprocess.run([sys.executable, "-m", "s25d.cli.main", "bench", "--only", "shadows,fur"],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 1
+    assert "--only: expected some of effects,shaded,shadows, got 'shadows,fur'" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1

@@ -130,7 +130,7 @@ def test_repeats_are_passes_over_the_whole_table_and_each_figure_keeps_its_best(
     order = []
     slow = {("b", 0): 9.0, ("a", 1): 7.0}  # a slow minute in the first pass for b, the second for a
 
-    def attempt(doc, camera, phase, index):  # noqa: ANN001
+    def attempt(doc, camera, phase, index):
         order.append((doc, index))
         if doc == "c":
             raise S25DError("c: broken effect")

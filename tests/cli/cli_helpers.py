@@ -1,10 +1,12 @@
 """Running ``s25d`` in-process for CLI tests: exit code, stdout and stderr of one command."""
 from __future__ import annotations
 
+import pytest
+
 from s25d.cli.main import main
 
 
-def run_cli(argv: list[str], capsys) -> tuple[int, str, str]:  # noqa: ANN001 - pytest's capsys
+def run_cli(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
     """``s25d ARGV`` as the console script runs it; an argparse refusal gives its exit code too."""
     try:
         code = main(argv)
@@ -14,7 +16,7 @@ def run_cli(argv: list[str], capsys) -> tuple[int, str, str]:  # noqa: ANN001 - 
     return code, captured.out, captured.err
 
 
-def one_line_error(argv: list[str], capsys) -> str:  # noqa: ANN001
+def one_line_error(argv: list[str], capsys) -> str:
     """The single stderr line of a command that must fail with exit code 1 and write nothing else."""
     code, out, err = run_cli(argv, capsys)
     assert code == 1, (argv, out, err)

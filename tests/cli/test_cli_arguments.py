@@ -3,10 +3,9 @@ from __future__ import annotations
 
 import pytest
 
+from cli_helpers import one_line_error, run_cli
 from s25d.cli.main import build_parser
 from s25d.resources import sample
-
-from cli_helpers import one_line_error, run_cli
 
 BUNNY = str(sample("bunny.s25d"))
 
@@ -49,7 +48,7 @@ def test_non_finite_numbers_are_refused_naming_the_option(tmp_path, capsys, monk
 def test_pitch_outside_the_sphere_is_refused_everywhere(tmp_path, capsys, monkeypatch, command):
     monkeypatch.chdir(tmp_path)
     line = one_line_error([*command, "--pitch=-91"], capsys)
-    assert f"argument --pitch: '-91' is outside -90..90" in line
+    assert "argument --pitch: '-91' is outside -90..90" in line
 
 
 def test_yaw_of_any_finite_value_is_wrapped_into_the_half_open_range():
@@ -97,7 +96,13 @@ def test_matte_error_lists_only_what_matte_accepts(capsys):
     ("--columns", "0", "argument --columns: expected a whole number at least 1, got '0'"),
     ("--pitches", "0,,30", "argument --pitches: '0,,30': an empty entry"),
     ("--pitches", "0,95", "argument --pitches: '0,95': '95' is outside -90..90"),
-    ("--maps", "color,", "argument --maps: 'color,': choose from color,normal,depth"),
+    ("--maps", "color,", "argument --maps: 'color,': choose from color,albedo,normal,depth"),
+    ("--maps", "colour", "argument --maps: 'colour': choose from color,albedo,normal,depth"),
+    ("--engine", "godot", "argument --engine: 'godot': choose from godot3, godot4, unity, generic"),
+    ("--pivot", "feet", "argument --pivot: 'feet': choose from origin, ground, centre"),
+    ("--color-space", "rgb", "argument --color-space: 'rgb': choose from srgb, linear"),
+    ("--normal-green", "y", "argument --normal-green: 'y': choose from up, down"),
+    ("--depth-bits", "12", "argument --depth-bits: '12': choose from 8, 16"),
 ])
 def test_bake_option_errors_do_not_blame_the_model(tmp_path, capsys, option, value, expected):
     line = one_line_error(["bake", BUNNY, "-o", str(tmp_path / "out"), f"{option}={value}"], capsys)
@@ -156,7 +161,7 @@ def test_import_svg_output_must_be_a_model(tmp_path, capsys):
 
 def test_every_command_has_help_and_refuses_garbage_in_one_line(capsys):
     parser = build_parser()
-    commands = sorted(parser._subparsers._group_actions[0].choices)  # noqa: SLF001 - the registered subcommands
+    commands = sorted(parser._subparsers._group_actions[0].choices)  # the registered subcommands
     assert {"render", "bake", "turntable", "export-svg", "import-svg", "validate", "effects"} <= set(commands)
     for name in commands:
         code, out, err = run_cli([name, "--help"], capsys)

@@ -5,11 +5,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from cli_helpers import one_line_error, run_cli
 from s25d.io.archive import load_document
 from s25d.model.interpolate import interpolate_view
 from s25d.resources import sample
-
-from cli_helpers import one_line_error, run_cli
 
 BUNNY = str(sample("bunny.s25d"))
 FISH = str(sample("fish.s25d"))
@@ -18,7 +17,7 @@ CIRCLES = ('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">'
            '<rect id="body" x="10" y="10" width="80" height="20" fill="#0f0"/></svg>')
 
 
-def png(path) -> np.ndarray:  # noqa: ANN001
+def png(path) -> np.ndarray:
     with Image.open(path) as image:
         return np.asarray(image.convert("RGBA"))
 
@@ -106,7 +105,11 @@ def test_import_svg_renames_ids_used_twice_with_a_note(tmp_path, capsys):
     code, out, err = run_cli(["import-svg", str(model), "--view", f"0,0={drawing}"], capsys)
     assert (code, err) == (0, "")
     assert out.splitlines() == [
-        "note: front.svg: ids used twice, renamed: 'eye' -> 'eye-2' (give each shape its own id so views match)",
+        "matched 3 parts across 1 key view:",
+        "  eye: front",
+        "  eye-2: front",
+        "  body: front",
+        "note: front.svg: names used twice, renamed: 'eye' -> 'eye-2' (give each shape its own name so views match)",
         f"{model}: 1 key view, 3 parts",
     ]
     doc = load_document(model)
@@ -136,3 +139,15 @@ def test_renderer_refuses_a_non_finite_time(gl):
 
     with pytest.raises(ValueError, match="must be finite"):
         render_image(load_document(BUNNY), 0.0, 0.0, 16, 16, time=float("nan"), samples=1)
+
+
+def test_import_svg_layers_errors_are_one_line_and_write_nothing(tmp_path, capsys):
+    flat = tmp_path / "flat.svg"
+    flat.write_text(CIRCLES)
+    model = tmp_path / "m.s25d"
+    line = one_line_error(["import-svg", str(model), "--layers", str(flat)], capsys)
+    assert line == f"s25d: {flat}: no visible top-level layers (one layer per key view, labelled front, side...)"
+    assert "give OUT.s25d" in one_line_error(["import-svg", "--layers", str(flat)], capsys)
+    assert "not allowed with argument" in one_line_error(["import-svg", str(model), "--layers", str(flat),
+                                                          "--view", f"0,0={flat}"], capsys)
+    assert not model.exists()

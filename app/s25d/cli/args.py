@@ -35,6 +35,28 @@ def finite_float(text: str) -> float:
     return value
 
 
+def light_direction(text: str) -> tuple[float, float, float]:
+    """``X,Y,Z``: a direction toward a light in view space, not the zero vector (``--light``)."""
+    parts = text.split(",")
+    if len(parts) != 3:
+        raise argparse.ArgumentTypeError(f"expected X,Y,Z (three numbers), got {text!r}")
+    values = tuple(finite_float(part.strip()) for part in parts)
+    if not any(values):
+        raise argparse.ArgumentTypeError("the direction must not be the zero vector")
+    if max(abs(v) for v in values) > 1e7:
+        raise argparse.ArgumentTypeError(f"{text!r}: a component is beyond 1e7")
+    return values  # type: ignore[return-value]
+
+
+def add_light_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--shadows`` and ``--light X,Y,Z``, shared by ``render``, ``bake`` and ``turntable``."""
+    parser.add_argument("--shadows", action="store_true",
+                        help="every light casts shadows (and the parts shadow themselves) in this render")
+    parser.add_argument("--light", type=light_direction, default=None, metavar="X,Y,Z",
+                        help="replace the model's lights by one directional light toward X,Y,Z in view space "
+                        "(x right, y up, z toward the viewer); with --shadows it casts shadows")
+
+
 def positive_float(text: str) -> float:
     """A finite number greater than 0 (a frame rate)."""
     value = finite_float(text)

@@ -3,8 +3,9 @@
 Prints the renderer string and LP_NUM_THREADS, then fps per effect (every part with that
 effect's default material, orbiting), fps against the number of shaded parts, the
 scaling sweep, the CPU split of a frame and whether each target of docs/PERFORMANCE.md
-holds. ``--json`` alone writes the report to stdout (the log goes to stderr); ``--json
-OUT`` writes it to a file.
+holds. ``--parts [N,...]`` times generated models of N parts instead (s25d.bench.scaled).
+``--json`` alone writes the report to stdout (the log goes to stderr); ``--json OUT``
+writes it to a file.
 """
 from __future__ import annotations
 
@@ -13,8 +14,32 @@ import json
 import sys
 from pathlib import Path
 
+from s25d.bench.scaled import MAX_PARTS, SCALING_COUNTS
 from s25d.cli.args import image_size, int_in, samples_count
 from s25d.errors import S25DError
+from s25d.model.document import NORMAL_FIELDS
+
+BENCH_TABLES = ("effects", "shaded", "shadows")  # s25d.bench.harness.TABLES (not imported: it loads the renderer)
+
+
+def table_list(text: str) -> tuple[str, ...]:
+    """``--only``: some of the benchmark's tables, comma-separated."""
+    tables = tuple(part.strip() for part in text.split(",") if part.strip())
+    unknown = [table for table in tables if table not in BENCH_TABLES]
+    if unknown or not tables:
+        raise argparse.ArgumentTypeError(f"expected some of {','.join(BENCH_TABLES)}, got {text!r}")
+    return tables
+
+
+def _part_counts(text: str) -> tuple[int, ...]:
+    """``--parts``: comma-separated counts of parts, each 1 to MAX_PARTS."""
+    try:
+        counts = tuple(int(item) for item in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected counts of parts such as 17,300,2000, got {text!r}") from None
+    if not counts or any(not 1 <= count <= MAX_PARTS for count in counts):
+        raise argparse.ArgumentTypeError(f"each count of parts must be 1 to {MAX_PARTS}, got {text!r}")
+    return counts
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -37,6 +62,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="time each figure R times (a full orbit each; the tables in R passes) and keep the "
                              "lowest median: on a shared machine, the run least disturbed by other processes (default 1)")
     parser.add_argument("--no-sweeps", action="store_true", help="skip the scaling sweeps")
+    parser.add_argument("--only", type=table_list, default=None, metavar="TABLES",
+                        help="run only these tables, comma-separated: effects (a), shaded (b), shadows (c); "
+                             "no sweeps then (default: all, and the sweeps)")
+    parser.add_argument("--parts", type=_part_counts, nargs="?", const=SCALING_COUNTS, default=None, metavar="N,N,...",
+                        help="instead of the tables: frame time, CPU part and interpolation against the number of "
+                             "parts, on generated models of N ellipsoids covering the same area (solid and Phong; "
+                             f"default counts {','.join(map(str, SCALING_COUNTS))})")
+    parser.add_argument("--normal-field", choices=NORMAL_FIELDS, default=None,
+                        help="shade every part with this normal field (default: each part's own)")
     parser.add_argument("--json", nargs="?", const="-", default=None, metavar="OUT", help="write the report as JSON to OUT (stdout when no OUT)")
     parser.add_argument("--markdown", default=None, metavar="OUT", help="also write the tables as Markdown to OUT")
     parser.set_defaults(func=run)
@@ -57,6 +91,7 @@ def run(args: argparse.Namespace) -> int:
         model=args.model, width=width, height=height, frames=args.frames, warmup=args.warmup,
         samples=args.samples, threads=args.threads,
         gl_thread=None if args.gl_thread is None else args.gl_thread == "on", sweeps=not args.no_sweeps, repeat=args.repeat,
+        normal_field=args.normal_field, parts=args.parts, **({} if args.only is None else {"tables": args.only}),
     )
     report = run_benchmark(options, log)
     for line in summary_lines(report):

@@ -1,19 +1,28 @@
-"""``s25d effects [--json] [--check]``: the installed shading effects, versions, packages, parameters.
+"""``s25d effects [--json] [--check [ID ...]]``: the installed shading effects, or a check of them.
 
-Disabled plugins and effects are listed on stderr (one line each, naming the plugin and
-the fault); the exit code is 0 as long as the listing itself worked. ``--check`` also
-compiles every effect's GLSL in the renderer's own programs (headless GL context) and
-disables those that fail, so a plugin author sees ``acme.x: x.glsl:14: ...`` at once.
+The listing gives id, version, package and parameters; disabled plugins and effects are
+listed on stderr (one line each, naming the plugin and the fault) and the exit code is 0 as
+long as the listing itself worked.
+
+``--check`` is a gate a plugin's CI can run: it compiles every effect (or the ones named) in
+the renderer's own programs and draws a test sphere of each (headless GL context), prints
+``ID VERSION: ok`` or ``ID VERSION: FAILED`` per effect on stdout and each fault as one line
+on stderr, and exits 1 if anything failed: an effect, a plugin that did not load (when no id
+is named), or a named id that is not installed. Otherwise it exits 0.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from typing import Any
 
 from s25d.effects.spec import EffectSpec, Param
-from s25d.plugin_host.manager import load_effects
+from s25d.plugin_host.manager import EffectRegistry, load_effects
+
+PLUGIN_FAULT = re.compile(r"^plugin '[^']*'(?: \([^)]*\))?: disabled: ")
+"""A report line about a whole plugin (it did not load, its hook raised), not one effect."""
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -24,7 +33,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "Plugins that failed to load are reported on stderr.",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON list of objects instead of text")
-    parser.add_argument("--check", action="store_true", help="compile every effect's GLSL (needs OpenGL 4.2 through EGL)")
+    parser.add_argument("--check", nargs="*", metavar="ID", default=None,
+                        help="compile and draw a test sphere of every effect, or of the ones named (needs OpenGL 4.2 "
+                        "through EGL); prints 'ok' per effect, exits 1 on any failure")
     parser.set_defaults(func=run)
 
 
@@ -74,15 +85,9 @@ def effect_text(spec: EffectSpec) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    check = None
-    if args.check:
-        from s25d.render.context import headless_context
-
-        from s25d.render.shaded_pass import renderer_glsl_check
-
-        headless_context()
-        check = renderer_glsl_check
-    registry = load_effects(glsl_check=check)
+    registry = load_effects()
+    if args.check is not None:
+        return check(registry, args.check, args.json)
     if args.json:
         print(json.dumps([effect_json(spec) for spec in registry.all()], indent=2))
     else:
@@ -90,3 +95,36 @@ def run(args: argparse.Namespace) -> int:
     for line in registry.report:
         print(f"s25d: {line}", file=sys.stderr)
     return 0
+
+
+def check(registry: EffectRegistry, ids: list[str], as_json: bool = False) -> int:
+    """Compile and draw each effect (all, or ``ids``); one result line each; 1 if any failed."""
+    from s25d.render.context import headless_context
+    from s25d.render.effect_check import check_effect
+
+    if ids:
+        missing = [effect_id for effect_id in ids if effect_id not in registry]
+        report = [line for line in registry.report if any(repr(effect_id) in line for effect_id in ids)
+                  or (missing and PLUGIN_FAULT.search(line))]  # a plugin that did not load may hold a missing id
+        report += [f"effects --check: no effect {effect_id!r} is installed" for effect_id in missing
+                   if not any(repr(effect_id) in line for line in report)]
+        specs = [spec for spec in (registry.get(effect_id) for effect_id in dict.fromkeys(ids)) if spec is not None]
+    else:
+        report, missing, specs = list(registry.report), [], registry.all()
+    headless_context()
+    results = [(spec, check_effect(spec)) for spec in specs]
+    ok = not report and not missing and all(fault is None for _, fault in results)
+    if as_json:
+        print(json.dumps({"ok": ok,
+                          "effects": [{"id": spec.id, "version": spec.version, "package": spec.package,
+                                       "entry_point": spec.source_label, "ok": fault is None, "error": fault}
+                                      for spec, fault in results],
+                          "report": report}, indent=2))
+    else:
+        for spec, fault in results:
+            print(f"{spec.id} {spec.version}: {'ok' if fault is None else 'FAILED'}")
+        for effect_id in missing:
+            print(f"{effect_id}: FAILED")
+    for line in report + [fault for _, fault in results if fault is not None]:
+        print(f"s25d: {line}", file=sys.stderr)
+    return 0 if ok else 1

@@ -82,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("s25d: interrupted", file=sys.stderr)
         return 130
-    except Exception as error:  # noqa: BLE001 - a bug: one line for the user, traceback on request
+    except Exception as error:  # a bug: one line for the user, the traceback on request
         if os.environ.get("S25D_TRACEBACK"):
             raise
         detail = str(error).splitlines()[0] if str(error) else ""

@@ -124,7 +124,7 @@ class TerminalProgress:
             self.stream.flush()
             self.shown = False
 
-    def __enter__(self) -> "TerminalProgress":
+    def __enter__(self) -> TerminalProgress:
         return self
 
     def __exit__(self, *exc: object) -> None:

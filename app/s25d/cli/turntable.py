@@ -11,9 +11,10 @@ import argparse
 import functools
 from pathlib import Path
 
-from s25d.cli.args import check_placeholders, pitch_degrees, positive_float, samples_count, yaw_degrees
+from s25d.cli.args import add_light_arguments, check_placeholders, pitch_degrees, positive_float, samples_count, yaw_degrees
 from s25d.cli.bake import cell_size
 from s25d.cli.progress import TerminalProgress, add_batch_arguments, report_batch
+from s25d.cli.render import WarnedTask
 from s25d.errors import S25DError
 from s25d.export.animation import AnimationWriteError, format_for_path
 from s25d.export.batch import run_batch
@@ -82,6 +83,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="colour GIF edges are blended onto (GIF has no partial transparency; default white)")
     parser.add_argument("--samples", type=samples_count, default=4, metavar="N",
                         help="supersampling: 1 (none, edges still anti-aliased), 4, 9 or 16 samples per pixel (default 4)")
+    add_light_arguments(parser)
     parser.set_defaults(func=run)
 
 
@@ -99,17 +101,18 @@ def output_pattern(output: str, output_format: str, models: list[str]) -> str:
 
 def run(args: argparse.Namespace) -> int:
     width, height = args.size
-    matte = tuple(int(round(c * 255)) for c in (args.matte or (1.0, 1.0, 1.0, 1.0))[:3])
+    red, green, blue = (int(round(c * 255)) for c in (args.matte or (1.0, 1.0, 1.0, 1.0))[:3])
     options = TurntableOptions(
         frames=args.frames, pitch=args.pitch, start_yaw=args.start_yaw, clockwise=args.clockwise, fps=args.fps,
-        width=width, height=height, samples=args.samples, background=args.background, matte=matte,
+        width=width, height=height, samples=args.samples, background=args.background, matte=(red, green, blue),
+        shadows=args.shadows, light=args.light,
     )
     options.check()
     stems = [Path(model).stem for model in args.models]
     if len(set(stems)) != len(stems):
         raise S25DError("two models share a file name: their turntables would overwrite each other")
     pattern = output_pattern(args.output, args.format, args.models)
-    task = functools.partial(turntable_file, output=pattern, options=options)
+    task = functools.partial(WarnedTask(turntable_file), output=pattern, options=options)
     with TerminalProgress("turntable", quiet=args.quiet) as progress:
         report = run_batch(task, args.models, jobs=args.jobs, progress=progress)
     if not args.quiet:

@@ -19,14 +19,15 @@ import json
 import os
 import re
 import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Protocol
+from typing import Any, Protocol
 
 import platformdirs
 
 from s25d.effects.params import coerce_params, parse_color
-from s25d.effects.spec import EffectSpec
+from s25d.effects.spec import EffectSpec, Preset
 from s25d.errors import S25DError, S25DFormatError
 from s25d.model.document import RGBA, Material
 
@@ -36,6 +37,7 @@ FORMAT_VERSION = "1.0"
 MAX_FILE_BYTES = 1_000_000
 USER_PREFIX = "user."
 PRESET_PREFIX = "preset."
+GREY: RGBA = (0.8, 0.8, 0.8, 1.0)
 
 
 class EffectLookup(Protocol):
@@ -98,13 +100,20 @@ def _slug(name: str) -> str:
     return slug[:40] or "material"
 
 
-def _fallback_of(spec: EffectSpec | None, params: dict[str, Any]) -> RGBA:
-    """A material's fallback colour: its ``color`` parameter when it has one."""
-    value = params.get("color", spec.defaults().get("color") if spec else None)
+def _fallback_of(spec: EffectSpec | None, params: dict[str, Any], preset: Preset | None = None) -> RGBA:
+    """A material's fallback colour: the preset's ``fallback``, else its ``color`` parameter,
+    else its first colour parameter, else grey."""
+    value = preset.fallback if preset is not None else None
+    if value is None and spec is not None:
+        colours = [param.name for param in spec.parameters if param.type == "color"]
+        name = "color" if "color" in colours else next(iter(colours), None)
+        value = params.get(name, spec.defaults()[name]) if name else None
+    elif value is None:
+        value = params.get("color")
     try:
-        return parse_color(value) if value is not None else (0.8, 0.8, 0.8, 1.0)
+        return parse_color(value) if value is not None else GREY
     except ValueError:
-        return (0.8, 0.8, 0.8, 1.0)
+        return GREY
 
 
 def _write_json(path: Path, data: dict[str, Any]) -> None:
@@ -160,7 +169,7 @@ class MaterialLibrary:
             for preset in presets:
                 values, _ = coerce_params(spec, preset.params)
                 entries.append(LibraryEntry(f"{PRESET_PREFIX}{preset.id}", preset.name, spec.id, values,
-                                            spec.version, _fallback_of(spec, values), builtin=True))
+                                            spec.version, _fallback_of(spec, values, preset), builtin=True))
         return entries
 
     def entries(self) -> list[LibraryEntry]:

@@ -14,10 +14,14 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any
 
-from s25d.effects.spec import EffectSpec, Param, params_key
+from s25d.effects.spec import EffectSpec, Param, Preset, params_key
+
+if TYPE_CHECKING:
+    from s25d.model.document import Document, Material
 
 HOST_API_VERSION = 1
 """The newest ``EffectSpec.api_version`` this host understands."""
@@ -50,15 +54,21 @@ def _clamp(value: float, param: Param, original: Any) -> tuple[float, str | None
     return value, None
 
 
+def _rgba(channels: list[float]) -> tuple[float, float, float, float]:
+    """3 or 4 channels as RGBA, alpha 1 when left out."""
+    alpha = channels[3] if len(channels) > 3 else 1.0
+    return channels[0], channels[1], channels[2], alpha
+
+
 def parse_color(value: Any) -> tuple[float, float, float, float]:
     """RGBA floats from 3 or 4 numbers or '#rrggbb(aa)' (not clamped); ValueRefused otherwise."""
     if isinstance(value, str) and HEX_COLOR.match(value):
         digits = value[1:]
         channels = [int(digits[i:i + 2], 16) / 255.0 for i in range(0, len(digits), 2)]
-        return tuple(channels + [1.0] * (4 - len(channels)))  # type: ignore[return-value]
+        return _rgba(channels)
     if isinstance(value, (list, tuple)) and len(value) in (3, 4) and all(_is_number(c) for c in value):
         channels = [float(c) for c in value]
-        return tuple(channels + [1.0] * (4 - len(channels)))  # type: ignore[return-value]
+        return _rgba(channels)
     raise ValueRefused(f"{value!r} is not a colour (3 or 4 numbers in [0, 1], or '#rrggbb')")
 
 
@@ -150,7 +160,8 @@ def _param_problems(param: Param, spec: EffectSpec) -> list[str]:
                 problems.append(f"{where}: {bound} must be a number")
         if problems:
             return problems
-        if param.min > param.max:  # type: ignore[operator]
+        assert param.min is not None and param.max is not None  # checked just above
+        if param.min > param.max:
             problems.append(f"{where}: min {param.min} is greater than max {param.max}")
         if param.step is not None and (not _is_number(param.step) or param.step <= 0):
             problems.append(f"{where}: step must be a positive number")
@@ -174,13 +185,38 @@ def _param_problems(param: Param, spec: EffectSpec) -> list[str]:
     return problems
 
 
+def albedo_problems(spec: EffectSpec) -> list[str]:
+    """What is wrong with ``spec.albedo``: a colour parameter's name, or GLSL defining effect_albedo."""
+    if not isinstance(spec.albedo, str):
+        return [f"albedo {spec.albedo!r} must be a colour parameter's name or GLSL"]
+    if not spec.albedo:
+        return []
+    if spec.albedo.isidentifier():
+        param = next((p for p in spec.parameters if isinstance(p, Param) and p.name == spec.albedo), None)
+        if param is None or param.type != "color":
+            return [f"albedo {spec.albedo!r} must name a colour parameter, or be GLSL defining vec4 effect_albedo(S25DSurface s)"]
+        return []
+    if "effect_albedo" not in spec.albedo:
+        return ["albedo GLSL must define vec4 effect_albedo(S25DSurface s)"]
+    return []
+
+
+def _fallback_problems(preset: Preset) -> list[str]:
+    where = f"presets.{preset.id}.fallback"
+    try:
+        rgba = parse_color(preset.fallback)
+    except ValueRefused as refused:
+        return [f"{where}: {refused}"]
+    return [] if all(0.0 <= c <= 1.0 for c in rgba) else [f"{where}: {list(rgba)} has channels outside [0, 1]"]
+
+
 def schema_problems(spec: EffectSpec) -> list[str]:
     """Everything wrong with what an effect declares (empty when it is valid)."""
     problems: list[str] = []
     if not isinstance(spec, EffectSpec):
         return [f"{spec!r} is not an EffectSpec"]
     if not isinstance(spec.id, str) or not ID_PATTERN.match(spec.id):
-        problems.append(f"id {spec.id!r} is not 'vendor.name' (lower case letters, digits, '_' or '-')")
+        problems.append(f"id {spec.id!r} is not 'namespace.name' (lower case letters, digits, '_' or '-')")
     if not isinstance(spec.version, str) or not SEMVER_PATTERN.match(spec.version):
         problems.append(f"version {spec.version!r} is not SemVer (e.g. '1.0.0')")
     if not isinstance(spec.api_version, int) or not 1 <= spec.api_version <= HOST_API_VERSION:
@@ -199,6 +235,7 @@ def schema_problems(spec: EffectSpec) -> list[str]:
             problems.append(f"geometry_reach {spec.geometry_reach!r}: the effect has no geometry_glsl")
         elif reach is None or reach.type != "float":
             problems.append(f"geometry_reach {spec.geometry_reach!r} must name a float parameter (model units)")
+    problems.extend(albedo_problems(spec))
     if len(spec.parameters) > MAX_PARAMETERS:
         problems.append(f"parameters: {len(spec.parameters)} declared, at most {MAX_PARAMETERS}")
     seen: set[str] = set()
@@ -222,6 +259,8 @@ def schema_problems(spec: EffectSpec) -> list[str]:
             continue
         _, messages = coerce_params(spec, preset.params, f"presets.{preset.id}")
         problems.extend(messages)
+        if preset.fallback is not None:
+            problems.extend(_fallback_problems(preset))
     return problems
 
 
@@ -242,24 +281,24 @@ class ResolvedMaterial:
         return (self.spec.program_key(), params_key(self.values))
 
 
-def resolve_material(material: Any, lookup: Callable[[str], EffectSpec | None], where: str = "") -> ResolvedMaterial:
+def resolve_material(material: Material, lookup: Callable[[str], EffectSpec | None], where: str = "") -> ResolvedMaterial:
     """Resolve a ``s25d.model.document.Material`` against the installed effects.
 
     An effect that is not installed gives a warning and the material's fallback colour;
     the material itself is never modified (it is saved back unchanged).
     """
     prefix = f"{where}: " if where else ""
-    fallback = tuple(float(c) for c in material.fallback)
+    fallback = _rgba([float(c) for c in material.fallback])
     spec = lookup(material.effect)
     if spec is None:
         message = (f"{prefix}effect {material.effect!r} is not installed: "
                    f"drawn with the fallback colour, the material is kept as it is")
-        return ResolvedMaterial(None, {}, fallback, [message])  # type: ignore[arg-type]
+        return ResolvedMaterial(None, {}, fallback, [message])
     values, messages = coerce_params(spec, material.params, where)
-    return ResolvedMaterial(spec, values, fallback, messages)  # type: ignore[arg-type]
+    return ResolvedMaterial(spec, values, fallback, messages)
 
 
-def material_messages(doc: Any, lookup: Callable[[str], EffectSpec | None], where: str = "") -> list[str]:
+def material_messages(doc: Document, lookup: Callable[[str], EffectSpec | None], where: str = "") -> list[str]:
     """What a user should be told about a document's materials when it is opened: effects that
     are not installed (drawn in the fallback colour, kept on save), values clamped or refused."""
     prefix = f"{where}: " if where else ""

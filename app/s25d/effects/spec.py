@@ -9,7 +9,7 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any, Literal, Protocol
 
 ParamType = Literal["float", "int", "bool", "color", "enum", "texture"]
 
@@ -38,18 +38,25 @@ class Param:
 
 @dataclass
 class Preset:
-    """A ready-made material of an effect: a name and parameter values (the rest default)."""
+    """A ready-made material of an effect: a name and parameter values (the rest default).
+
+    ``fallback`` is the RGB(A) colour, in [0, 1], that the material is drawn with where the
+    effect is not installed (or does not compile); without it the host takes the preset's
+    ``color`` parameter, else its first colour parameter, else grey.
+    """
 
     id: str
     name: str
     params: dict[str, Any] = field(default_factory=dict)
+    fallback: tuple[float, ...] | None = None
 
 
 @dataclass
 class EffectSpec:
     """A shading effect.
 
-    ``id`` is ``vendor.name`` and stable forever; ``version`` is SemVer; ``api_version``
+    ``id`` is ``namespace.name``, the namespace being the providing distribution's name
+    (the plugin host refuses others), and stable forever; ``version`` is SemVer; ``api_version``
     is the host API the GLSL was written for. ``sphere_glsl`` is required except for the
     solid fast path (``solid=True``); ``surface_glsl`` and ``geometry_glsl`` are optional.
     ``textures`` maps a texture parameter's built-in default to bytes of a PNG: the key is
@@ -57,8 +64,9 @@ class EffectSpec:
     ``animated`` effects are redrawn continuously (they read ``s25d_time``).
     ``glsl_labels`` names the file each snippet came from ("sphere", "surface",
     "geometry" -> "phong.glsl"), so that compile errors read ``s25d.phong: phong.glsl:14: ...``.
-    ``package`` (the distribution) and ``source_label`` (the entry point) are filled by the
-    plugin host when it loads the effect.
+    ``albedo`` is the unlit base colour the albedo sheet of a bake holds.
+    ``package`` (the distribution), ``package_version`` (its version) and ``source_label``
+    (the entry point) are filled by the plugin host when it loads the effect.
     """
 
     id: str
@@ -76,12 +84,18 @@ class EffectSpec:
     description: str = ""
     source_label: str = ""
     package: str = ""
+    package_version: str = ""
     glsl_labels: dict[str, str] = field(default_factory=dict)
     geometry_reach: str = ""
     """A float parameter (model units) that bounds how far the geometry stage draws from the
     part it grows on (fur: the strand length). With it, consecutive parts of one material
     whose rectangles are farther apart than that are drawn as one batch; without, every part
     of a geometry effect has passes of its own (docs/PLUGINS.md)."""
+    albedo: str = ""
+    """The effect's unlit base colour, for the albedo sprite sheet (``s25d bake --maps albedo``),
+    which a game engine lights itself: the name of a colour parameter (``"color"``), or GLSL
+    defining ``vec4 effect_albedo(S25DSurface s)`` (it may call the surface snippet's
+    functions). Empty: the material's fallback colour (docs/PLUGINS.md, "Albedo")."""
 
     def param(self, name: str) -> Param:
         for param in self.parameters:
@@ -100,6 +114,13 @@ class EffectSpec:
         """The file label of a snippet ("sphere", "surface", "geometry") for error messages."""
         return self.glsl_labels.get(stage, f"{stage}.glsl")
 
+    @property
+    def albedo_glsl(self) -> str:
+        """The albedo as GLSL: ``albedo`` itself, or, for a parameter name, a function returning it."""
+        if self.albedo.isidentifier():
+            return f"vec4 effect_albedo(S25DSurface s) {{ return p_{self.albedo}; }}"
+        return self.albedo
+
     def program_key(self) -> str:
         """A hash of everything that changes the compiled program: cache programs by it.
 
@@ -117,7 +138,7 @@ class EffectSpec:
             digest.update(part.encode("utf-8"))
             digest.update(b"\0")
         for param in self.parameters:
-            digest.update(f"{param.name}:{param.type}:{len(param.choices)}\0".encode("utf-8"))
+            digest.update(f"{param.name}:{param.type}:{len(param.choices)}\0".encode())
         key = digest.hexdigest()[:16]
         self.__dict__["_program_key"] = (inputs, key)
         return key
@@ -127,3 +148,16 @@ def params_key(values: dict[str, Any]) -> str:
     """A stable hash of parameter values: the proxy sphere of a material is cached by it."""
     text = json.dumps(values, sort_keys=True, separators=(",", ":"), default=repr)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+class EffectSource(Protocol):
+    """Where a renderer or an export finds effects by id: the plugin host's ``EffectRegistry``,
+    or a renderer's own table of them."""
+
+    def get(self, effect_id: str) -> EffectSpec | None:
+        """The effect with this id, or None when none is installed."""
+        ...
+
+    def all(self) -> list[EffectSpec]:
+        """Every effect, each once."""
+        ...

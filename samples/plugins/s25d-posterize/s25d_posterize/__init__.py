@@ -9,7 +9,7 @@ from s25d.plugin_host import hookimpl
 def s25d_register_effects() -> list[EffectSpec]:
     return [
         EffectSpec(
-            id="acme.posterize",
+            id="s25d-posterize.posterize",
             name="Posterize",
             version="1.0.0",
             description="Lit colours in a few flat levels per channel, like a screen print.",
@@ -20,6 +20,7 @@ def s25d_register_effects() -> list[EffectSpec]:
             ],
             sphere_glsl=read_package_text(__name__, "posterize.glsl"),
             glsl_labels={"sphere": "posterize.glsl"},
-            presets=[Preset("acme.posterize.pop", "Pop art", {"color": (0.95, 0.3, 0.5, 1.0), "levels": 3})],
+            presets=[Preset("s25d-posterize.pop", "Pop art", {"color": (0.95, 0.3, 0.5, 1.0), "levels": 3},
+                           fallback=(0.95, 0.3, 0.5, 1.0))],
         )
     ]
