@@ -48,6 +48,7 @@ def main() -> int:
     from PyQt6.QtWidgets import QApplication
 
     from s25d.model.document import Material
+    from s25d.model.interpolate import invalidate
     from s25d.ui import viewport as viewport_module
     from s25d.ui.main_window import MainWindow
 
@@ -69,6 +70,7 @@ def main() -> int:
             part.material = "bench"
             for view in part.views.values():
                 view.material = None
+    invalidate(doc)  # edited in place, not through commands: the interpolator must be told
     window.resize(window.width() + width - window.viewport.width(), window.height() + height - window.viewport.height())
     for _ in range(20):
         app.processEvents()

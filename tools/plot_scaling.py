@@ -1,10 +1,13 @@
 """Plot how frame time grows, from an ``s25d bench --json`` report, into docs/images/perf-*.png.
 
     .venv/bin/python tools/plot_scaling.py bench.json [--out docs/images]
+    .venv/bin/python tools/plot_scaling.py --parts old.json new.json [--labels old,new]
 
 Writes perf-scaling.png (frame time and CPU part against the model's size on screen, and
 against contour samples per part where the report has that sweep) and perf-shaded.png
-(frame time against the number of shaded parts, Table I (b)).
+(frame time against the number of shaded parts, Table I (b)). With ``--parts``, from reports
+of ``s25d bench --parts`` (one per build), perf-parts.png: frame time, CPU part and
+interpolation against the number of parts, solid and Phong, log-log.
 """
 from __future__ import annotations
 
@@ -16,7 +19,7 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -100,17 +103,61 @@ def plot_shaded(report: dict, out: Path) -> Path:
     return path
 
 
+def plot_parts(reports: list[dict], labels: list[str], out: Path) -> Path:
+    """Frame time, CPU part and interpolation against the number of parts, one line per build."""
+    figure, axes = plt.subplots(1, 3, figsize=(15.0, 4.4))
+    styles = ("o-", "s--", "^:", "D-.")
+    for report, label, style in zip(reports, labels, styles):
+        rows = report.get("sweeps", {}).get("parts", [])
+        if not rows:
+            raise SystemExit(f"plot_scaling: the {label} report has no parts table (run s25d bench --parts)")
+        for effect, color in (("s25d.solid", "tab:blue"), ("s25d.phong", "tab:orange")):
+            good = [row for row in rows if effect in row and "error" not in row[effect]]
+            counts = [row["parts"] for row in good]
+            name = effect.removeprefix("s25d.")
+            axes[0].plot(counts, [row[effect]["frame_ms"] for row in good], style, color=color, label=f"{name}, {label}")
+            axes[1].plot(counts, [row[effect]["cpu"]["cpu_part_thread_ms"] for row in good], style, color=color,
+                         label=f"{name}, {label}")
+            axes[2].plot(counts, [row[effect]["cpu"]["interpolate_ms"] for row in good], style, color=color,
+                         label=f"{name}, {label}")
+    for axis, title in zip(axes, ("frame, wall time (median)", "CPU part of a frame (CPU time)", "interpolation")):
+        axis.set_xscale("log")
+        axis.set_yscale("log")
+        axis.set_xlabel("parts (the same covered area)")
+        axis.set_ylabel("ms")
+        axis.set_title(title)
+        axis.grid(alpha=0.3, which="both")
+        axis.legend(fontsize=8)
+    axes[0].axhline(1000.0 / 60.0, color="grey", linewidth=0.8, linestyle="--")
+    axes[0].axhline(1000.0 / 30.0, color="grey", linewidth=0.8, linestyle=":")
+    figure.suptitle(_caption(reports[-1]), fontsize=9)
+    figure.tight_layout()
+    path = out / "perf-parts.png"
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+    return path
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("report", type=Path, help="JSON written by s25d bench --json OUT")
+    parser.add_argument("report", type=Path, nargs="+", help="JSON written by s25d bench --json OUT")
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "images", help="folder for the PNGs")
+    parser.add_argument("--parts", action="store_true", help="plot the parts tables of the reports (one per build)")
+    parser.add_argument("--labels", default=None, help="the builds' names, comma-separated (default: the file names)")
     args = parser.parse_args(argv)
-    try:
-        report = json.loads(args.report.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as error:
-        print(f"plot_scaling: {args.report}: {error}", file=sys.stderr)
-        return 1
+    reports = []
+    for path in args.report:
+        try:
+            reports.append(json.loads(path.read_text(encoding="utf-8")))
+        except (OSError, json.JSONDecodeError) as error:
+            print(f"plot_scaling: {path}: {error}", file=sys.stderr)
+            return 1
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.parts:
+        labels = args.labels.split(",") if args.labels else [path.stem for path in args.report]
+        print(plot_parts(reports, labels, args.out))
+        return 0
+    report = reports[0]
     for path in (plot_scaling(report, args.out), plot_shaded(report, args.out)):
         print(path)
     return 0

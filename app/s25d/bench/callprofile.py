@@ -20,10 +20,7 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
-from s25d.render.gl import platform as _platform  # noqa: F401
-import OpenGL.GL as GLmodule
-
-from s25d.render.gl import fast
+from s25d.render.gl import GL, fast
 
 UPLOAD_CALLS = frozenset({
     "glBufferData", "glBufferSubData", "glNamedBufferData", "glNamedBufferSubData", "glBufferStorage",
@@ -61,7 +58,7 @@ def _timed(name: str, function: Callable, tally: CallTally) -> Callable:
     kind = call_kind(name)
     clock, thread_clock = time.perf_counter, time.thread_time
 
-    def wrapper(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202 - transparent wrapper
+    def wrapper(*args, **kwargs):
         start, thread_start = clock(), thread_clock()
         try:
             return function(*args, **kwargs)
@@ -77,7 +74,7 @@ def _counted(name: str, function: Callable, tally: CallTally) -> Callable:
     kind = call_kind(name)
     calls = tally.calls
 
-    def wrapper(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202 - transparent wrapper
+    def wrapper(*args, **kwargs):
         calls[kind] += 1
         return function(*args, **kwargs)
 
@@ -93,7 +90,7 @@ def gl_calls_timed() -> Iterator[CallTally]:
     """
     tally = CallTally()
     originals = [
-        (module, name, value) for module in (GLmodule, fast)
+        (module, name, value) for module in (GL, fast)
         for name, value in vars(module).items() if name.startswith("gl") and callable(value)
     ]
     for module, name, function in originals:

@@ -13,10 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from s25d.render.gl import platform as _platform  # noqa: F401
-from OpenGL import GL
-
 from s25d.bench.callprofile import CallTally, gl_calls_timed
+from s25d.render.gl import GL
 
 
 def median(values: list[float]) -> float:

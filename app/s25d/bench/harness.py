@@ -22,7 +22,7 @@ import s25d
 from s25d.bench import scenarios
 from s25d.bench.machine import BenchError, describe_machine, load_average, pin_driver_thread, pin_llvmpipe_threads
 from s25d.errors import S25DError
-from s25d.model.document import Document
+from s25d.model.document import Document, with_normal_field
 
 MIN_TIMED_FRAMES_FOR_FIGURES = 50
 SIZE_SWEEP_ZOOMS = (0.125, 0.25, 0.5, 0.75, 1.0, 1.5)
@@ -32,6 +32,9 @@ ORBIT_FIT_STEPS = 16
 ATTEMPT_SHIFT_TURNS = 1e-3
 
 Log = Callable[[str], None]
+
+
+TABLES = ("effects", "shaded", "shadows")  # (a), (b), (c) of docs/PERFORMANCE.md
 
 
 @dataclass
@@ -49,6 +52,9 @@ class BenchOptions:
     profile: int | None = None
     sweeps: bool = True
     repeat: int = 1
+    normal_field: str | None = None  # every part's normal field; None: each part's own
+    tables: tuple[str, ...] = TABLES  # which of the tables to run (--only); the sweeps only with all of them
+    parts: tuple[int, ...] | None = None  # the parts-count table on scaled models instead of the tables
 
     def warmup_frames(self) -> int:
         return self.warmup if self.warmup is not None else max(2, min(10, self.frames // 5))
@@ -76,10 +82,10 @@ class BenchSession:
     def __init__(self, options: BenchOptions, log: Log) -> None:
         from s25d.bench.callprofile import wrapper_overhead_s
         from s25d.bench.frames import GpuTimer
-        from s25d.bench.target import OffscreenTarget
+        from s25d.bench.target import offscreen_target
+        from s25d.plugin_host.manager import load_effects
         from s25d.render.context import headless_context
         from s25d.render.renderer import Renderer
-        from s25d.plugin_host.manager import load_effects
 
         self.options = options
         self.log = log
@@ -88,9 +94,8 @@ class BenchSession:
         self.context = headless_context()
         self.machine = describe_machine(self.lp_threads)
         self.effects = load_effects()
-        extra = {} if options.samples is None else {"samples": options.samples}
-        self.renderer = Renderer(self.effects, **extra)
-        self.target = OffscreenTarget(options.width, options.height)
+        self.renderer = Renderer(self.effects) if options.samples is None else Renderer(self.effects, samples=options.samples)
+        self.target = offscreen_target(options.width, options.height)
         self.gpu_timer = None if self.machine.software_renderer else GpuTimer()
         self.wrapper_overhead_s = wrapper_overhead_s()
         self.counter_overhead_s = wrapper_overhead_s(counted=True)
@@ -142,7 +147,7 @@ class BenchSession:
                     results[index].append(self._attempt(doc, camera, phases[index], attempt))
                 except S25DError as error:
                     errors[index] = str(error).splitlines()[0]
-        rows = []
+        rows: list[dict[str, Any]] = []
         for index, attempts in enumerate(results):
             if index in errors:
                 rows.append({"error": errors[index]})
@@ -173,12 +178,18 @@ class BenchSession:
         angles += list(scenarios.orbit(profiled, phase + 0.25))
         renderer, target, gpu = self.renderer, self.target, self.gpu_timer
 
+        planned: list[float] = [0.0]  # seconds of the last frame's scene + plan (the CPU stage)
+
         def render(index: int) -> tuple[float, float]:
+            """One frame through the pipeline's stages; (interpolation s, scene + plan + draw s)."""
             pitch, yaw = angles[index]
             start = time.perf_counter()
             view = interpolate_view(doc, pitch, yaw)
             interpolated = time.perf_counter()
-            renderer.render(doc, view, camera, framebuffer=target.fbo, time=index / 30.0)
+            plan = renderer.plan(renderer.scene(doc, view), camera, time=index / 30.0)
+            drawing = time.perf_counter()
+            renderer.draw(plan, framebuffer=target.framebuffer)
+            planned[0] = drawing - interpolated
             return interpolated - start, time.perf_counter() - interpolated
 
         def timed_frame(index: int) -> tuple[float, float, float, float | None]:
@@ -194,7 +205,7 @@ class BenchSession:
 
         def profiled_frame(index: int) -> tuple[float, float, dict[str, float] | None]:
             interpolate_s, render_s = render(index)
-            return interpolate_s, render_s, renderer_stages(renderer)
+            return interpolate_s, render_s, renderer_stages(renderer, planned[0])
 
         times = run_frames(timed_frame, warmup, frames)
         split = profile_frames(profiled_frame, warmup + frames, profiled, self.wrapper_overhead_s, self.counter_overhead_s)
@@ -220,13 +231,15 @@ def antialias_label(renderer: Any) -> str:
     return f"fringes + {mode} ({samples} samples per pixel)" if samples > 1 else "fringes (1 sample per pixel)"
 
 
-def renderer_stages(renderer: Any) -> dict[str, float] | None:
-    """The renderer's own per-stage seconds of its last frame (``Renderer.timing``), if it keeps them."""
+def renderer_stages(renderer: Any, plan_s: float) -> dict[str, float] | None:
+    """The seconds of the last frame's stages: ``plan_s``, its scene and plan (the CPU stage,
+    timed by the caller around ``Renderer.plan``), and the renderer's own split of its ``draw``
+    (``Renderer.timing``), if it keeps one."""
     timing = getattr(renderer, "timing", None)
     if timing is None:
         return None
     return {
-        "contours": timing.cpu_ms / 1e3,
+        "contours": plan_s,
         "upload": timing.upload_ms / 1e3,
         "draw_submit": timing.draw_ms / 1e3,
         "proxy_spheres": timing.proxy_ms / 1e3,
@@ -286,6 +299,27 @@ def bench_shaded_counts(session: BenchSession, doc: Document, camera: Any, log: 
     return result
 
 
+def bench_shadows(session: BenchSession, doc: Document, camera: Any, log: Log) -> list[dict]:
+    """Cast shadows: Phong everywhere without shadows and with one shadow-casting light, timed
+    in the same passes one after the other (their ratio is a target)."""
+    by_id = {spec.id: spec for spec in session.effects.all()}
+    if scenarios.PHONG not in by_id:
+        log(f"  ({scenarios.PHONG}: no such effect installed)")
+        return []
+    phong = scenarios.with_effect_everywhere(doc, by_id[scenarios.PHONG])
+    plain = dataclasses.replace(phong, lights=[dataclasses.replace(light, cast_shadows=False) for light in phong.lights])
+    items = [("phong", plain), ("phong + shadows", scenarios.with_shadow_light(phong))]
+    measured = session.time_passes([(item, camera) for _, item in items], _pass_logger(session, log))
+    rows = []
+    for (label, _), figures in zip(items, measured):
+        row = {"scenario": label, "shadows": label != "phong", **figures}
+        if "error" in figures:
+            log(f"  {label}: failed: {figures['error']}")
+        log(format_row(label, row))
+        rows.append(row)
+    return rows
+
+
 def bench_size_sweep(session: BenchSession, doc: Document, log: Log) -> list[dict]:
     """Frame time against the model's size on screen (Phong everywhere, zoomed camera)."""
     by_id = {spec.id: spec for spec in session.effects.all()}
@@ -296,7 +330,7 @@ def bench_size_sweep(session: BenchSession, doc: Document, log: Log) -> list[dic
     for zoom in SIZE_SWEEP_ZOOMS:
         camera = session.fitted_camera(doc, zoom)
         row = {"zoom": zoom, "model_height_px": round(_model_height_px(doc, camera), 1)}
-        row.update(_guarded(f"zoom {zoom}", log, lambda: session.time_scenario(variant, camera)))
+        row.update(_guarded(f"zoom {zoom}", log, lambda camera=camera: session.time_scenario(variant, camera)))
         log(format_row(f"zoom {zoom:g} ({row['model_height_px']:.0f} px)", row))
         rows.append(row)
     return rows
@@ -309,7 +343,7 @@ def bench_samples_sweep(session: BenchSession, doc: Document, camera: Any, log: 
     range; the sweep lifts the upper clamp and sets the segment length, so the count
     follows the setting.
     """
-    from s25d.render import contour
+    from s25d.render.cpu import contour
 
     by_id = {spec.id: spec for spec in session.effects.all()}
     if scenarios.PHONG not in by_id:
@@ -331,10 +365,32 @@ def bench_samples_sweep(session: BenchSession, doc: Document, camera: Any, log: 
     return rows
 
 
+def bench_parts(session: BenchSession, counts: tuple[int, ...], log: Log) -> list[dict]:
+    """Frame time against the number of parts (s25d.bench.scaled: the same covered area at
+    every count), every part solid, then every part Phong; ``--repeat`` passes over the table."""
+    from s25d.bench.scaled import scaled_model
+
+    by_id = {spec.id: spec for spec in session.effects.all()}
+    effects = [effect for effect in (scenarios.SOLID, scenarios.PHONG) if effect in by_id]
+    items, labels = [], []
+    for count in counts:
+        doc = scaled_model(count)
+        camera = session.fitted_camera(doc)
+        for effect in effects:
+            items.append((scenarios.with_effect_everywhere(doc, by_id[effect]), camera))
+            labels.append((count, effect))
+    measured = session.time_passes(items, _pass_logger(session, log))
+    rows: dict[int, dict] = {}
+    for (count, effect), figures in zip(labels, measured):
+        rows.setdefault(count, {"parts": count})[effect] = figures
+        log(format_row(f"{count} parts, {effect}", figures))
+    return list(rows.values())
+
+
 def _samples_per_part(session: BenchSession, doc: Document, camera: Any) -> float:
     """Mean contour segments per fill part at the front view, at the renderer's settings."""
     from s25d.model.interpolate import interpolate_view
-    from s25d.render.contour import contour_samples
+    from s25d.render.cpu.contour import contour_samples
 
     renderer = session.renderer
     scene = renderer.scene_camera(camera)
@@ -375,6 +431,9 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
         raise BenchError(f"--frames: must be at least 1, got {options.frames}")
     if not 1 <= options.repeat <= 10:
         raise BenchError(f"--repeat: must be between 1 and 10, got {options.repeat}")
+    unknown = [table for table in options.tables if table not in TABLES]
+    if unknown or not options.tables:
+        raise BenchError(f"--only: expected some of {', '.join(TABLES)}, got {','.join(options.tables) or 'nothing'}")
     if options.warmup is not None and options.warmup < 0:
         raise BenchError(f"--warmup: must be 0 or more, got {options.warmup}")
     if options.samples is not None and not 0 <= options.samples <= 16:
@@ -387,6 +446,8 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
     session = BenchSession(options, log)
     try:
         doc = load_document(model)
+        if options.normal_field is not None:
+            doc = with_normal_field(doc, options.normal_field)  # type: ignore[arg-type]
         machine = session.machine
         log(f"renderer: {machine.renderer} / OpenGL {machine.gl_version}")
         log(f"LP_NUM_THREADS={machine.lp_num_threads} (cores: {machine.cores}; {machine.cpu})")
@@ -396,16 +457,32 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
             log("warning: S25D_GL_DEBUG is on: GL error checking slows every call; figures are pessimistic")
         if options.frames < MIN_TIMED_FRAMES_FOR_FIGURES:
             log(f"note: {options.frames} timed frames per figure; the published figures use at least {MIN_TIMED_FRAMES_FOR_FIGURES}")
-        log(f"model: {model} ({len(doc.parts)} parts, {len(scenarios.fill_parts(doc))} fills);"
+        shown = "generated models of " + ", ".join(map(str, options.parts)) + " parts" if options.parts else \
+            f"{model} ({len(doc.parts)} parts, {len(scenarios.fill_parts(doc))} fills)"
+        log(f"model: {shown};"
             f" {options.width}x{options.height}, anti-aliasing: {antialias_label(session.renderer)};"
             f" {options.warmup_frames()} warm-up + {options.frames} timed frames per figure")
-        camera = session.fitted_camera(doc)
-        log("(a) every part with one effect's default material, orbiting:")
-        effects = bench_effects(session, doc, camera, log)
-        log("(b) shaded parts, the others solid:")
-        shaded = bench_shaded_counts(session, doc, camera, log)
+        if options.normal_field is not None:
+            log(f"normal field: {options.normal_field} on every part")
+        effects: list[dict] = []
+        shaded: dict[str, list[dict]] = {}
+        shadows: list[dict] = []
         sweeps: dict[str, list[dict]] = {}
-        if options.sweeps:
+        if options.parts is not None:
+            log("parts: frame time against the number of parts (generated ellipsoids, the same covered area):")
+            sweeps["parts"] = bench_parts(session, options.parts, log)
+        else:
+            camera = session.fitted_camera(doc)
+            if "effects" in options.tables:
+                log("(a) every part with one effect's default material, orbiting:")
+                effects = bench_effects(session, doc, camera, log)
+            if "shaded" in options.tables:
+                log("(b) shaded parts, the others solid:")
+                shaded = bench_shaded_counts(session, doc, camera, log)
+            if "shadows" in options.tables:
+                log("(c) cast shadows: Phong everywhere, without and with one shadow-casting light:")
+                shadows = bench_shadows(session, doc, camera, log)
+        if options.sweeps and options.parts is None and set(options.tables) == set(TABLES):
             log("scaling: frame time against size on screen (Phong everywhere):")
             sweeps["size"] = bench_size_sweep(session, doc, log)
             log("scaling: frame time against contour samples per part (Phong everywhere):")
@@ -416,7 +493,7 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
 
     report = {
         "s25d_version": s25d.__version__,
-        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
         "model": model,
         "parts": len(doc.parts),
         "fill_parts": len(scenarios.fill_parts(doc)),
@@ -427,10 +504,13 @@ def run_benchmark(options: BenchOptions, log: Log = print) -> dict:
         "frames": options.frames,
         "profiled_frames": options.profile_frames(),
         "repeat": options.repeat,
+        "normal_field": options.normal_field,
+        "tables": [table for table in TABLES if table in options.tables],
         "machine": machine.as_dict(),
         "load_average": {"start": list(load_start), "end": list(load_average())},
         "effects": effects,
         "shaded_parts": shaded,
+        "shadows": shadows,
         "sweeps": sweeps,
         "wall_s": round(time.perf_counter() - started, 1),
     }

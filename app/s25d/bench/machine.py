@@ -40,7 +40,7 @@ def pin_llvmpipe_threads(threads: int | None) -> int:
     count = core_count() if threads is None else threads
     if count < 0:
         raise BenchError(f"--threads: must be 0 or more, got {count}")
-    if context._shared is not None:  # noqa: SLF001 - the one place that must know
+    if context._shared is not None:
         raise BenchError("LP_NUM_THREADS must be pinned before the GL context exists; run the benchmark in a fresh process")
     os.environ["LP_NUM_THREADS"] = str(count)
     return count
@@ -52,7 +52,7 @@ def pin_driver_thread(on: bool | None) -> bool:
     from s25d.render import context
     from s25d.render.gl.platform import driver_thread_asked, set_driver_thread
 
-    if context._shared is not None:  # noqa: SLF001 - as for LP_NUM_THREADS
+    if context._shared is not None:
         if on is None or on == driver_thread_asked():
             return driver_thread_asked()
         raise BenchError("the driver thread must be chosen before the GL context exists; run the benchmark in a fresh process")

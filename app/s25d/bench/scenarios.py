@@ -18,6 +18,7 @@ from s25d.model.document import Document, Material, Part
 SHADED_COUNTS = (0, 1, 2, 5, 10, 15, 17)
 ORBIT_PITCH_DEG = 20.0
 PHONG = "s25d.phong"
+SOLID = "s25d.solid"
 MIXED_EFFECTS = ("s25d.phong", "s25d.cartoon", "s25d.gooch", "s25d.hatch_object", "s25d.envmap", "s25d.fur")
 
 
@@ -98,3 +99,12 @@ def orbit(frames: int, phase: float = 0.0) -> Iterator[tuple[float, float]]:
         yaw = (turn * 360.0 + 180.0) % 360.0 - 180.0
         pitch = ORBIT_PITCH_DEG * math.sin(2.0 * math.pi * turn * 2.0)
         yield pitch, yaw
+
+
+def with_shadow_light(doc: Document) -> Document:
+    """``doc`` with its first light casting shadows and no other light casting them (the
+    shadow rows: one shadow-casting light)."""
+    from dataclasses import replace
+
+    lights = [replace(light, cast_shadows=index == 0) for index, light in enumerate(doc.lights)]
+    return replace(doc, lights=lights)
