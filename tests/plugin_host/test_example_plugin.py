@@ -51,6 +51,7 @@ def test_posterize_installs_loads_and_renders(gl, installed):
     spec = registry.get("s25d-posterize.posterize")
     assert spec is not None and registry.report == []
     assert spec.package == "s25d-posterize" and spec.source_label == "posterize"
+    assert spec.albedo == "color", "the unlit sheet holds its colour parameter"
     image = draw_effect(spec, {"levels": 3, "color": (1.0, 0.0, 0.0, 1.0)})
     red = np.unique(image[image[..., 3] == 255][:, 0])
     assert set(red.tolist()) <= {0, 127, 128, 255} and len(red) >= 2, "three flat levels per channel"
