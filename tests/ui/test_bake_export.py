@@ -37,8 +37,8 @@ def test_the_bake_dialog_writes_sheets_with_the_chosen_conventions(qtbot, window
         dialog.yaws.setValue(4)
         dialog.width_spin.setValue(48)
         dialog.height_spin.setValue(40)
-        dialog.maps["depth"].setChecked(False)
         dialog.maps["color"].setChecked(False)
+        dialog.depth_bits.setCurrentIndex(dialog.depth_bits.findData(8))
         dialog.engine.setCurrentIndex(dialog.engine.findData("unity"))
         dialog.green.setCurrentIndex(dialog.green.findData("down"))
         dialog.findChild(QDialogButtonBox).button(QDialogButtonBox.StandardButton.Ok).click()
@@ -51,10 +51,12 @@ def test_the_bake_dialog_writes_sheets_with_the_chosen_conventions(qtbot, window
     tmp_path = tmp_path / "sheets"
     manifest = json.loads((tmp_path / "bunny.json").read_text(encoding="utf-8"))
     assert [d["yaw"] for d in manifest["directions"]] == [0, 90, 180, 270]
-    assert manifest["normal_map"]["green"] == "down" and set(manifest["sheets"]) == {"albedo", "normal"}
+    assert manifest["normal_map"]["green"] == "down" and set(manifest["sheets"]) == {"albedo", "normal", "depth"}
     assert manifest["engine"] == "unity" and manifest["pivot_rule"] == "ground"  # the engine's, green chosen
     assert manifest["pivot"] == manifest["ground"]
-    assert not (tmp_path / "bunny_depth.png").exists() and not (tmp_path / "bunny_color.png").exists()
+    assert not (tmp_path / "bunny_color.png").exists()
+    depth = Image.open(tmp_path / "bunny_depth.png")
+    assert manifest["depth"]["bits"] == 8 and depth.mode == "L"  # the 8 bits chosen, not the default 16
     color = np.asarray(Image.open(tmp_path / "bunny_albedo.png"))
     assert color.shape[:2] == (manifest["size"]["h"], manifest["size"]["w"])
     for frame in manifest["frames"]:

@@ -1,8 +1,8 @@
 """File ▸ Export ▸ Sprite sheets: the options of ``s25d bake`` as a dialog.
 
 Directions (yaws round the circle, pitches), animation frames, cell size, which maps
-(colour, unlit albedo, normal, depth), the game engine whose conventions to follow, and those
-conventions one by one where the engine's are not wanted (normal map green, colour space,
+(colour, unlit albedo, normal, depth) and the depth map's bits, the game engine whose
+conventions to follow, and those conventions one by one where the engine's are not wanted (normal map green, colour space,
 pivot), normals in view or model space, padding with extrusion, power-of-two sheets. The values are a ``BakeOptions``; the bake itself runs
 in ``ExportActions.bake`` under a progress dialog with Cancel.
 """
@@ -36,6 +36,7 @@ COLOR_SPACE_CHOICES = [(None, "As the engine wants"), ("srgb", "sRGB"), ("linear
 PIVOT_CHOICES = [(None, "As the engine wants"), ("origin", "Model origin"), ("ground", "Ground under the origin"),
                  ("centre", "Centre of the sprite")]
 SPACE_CHOICES = [("view", "View space (usual for sprites)"), ("model", "Model space")]
+DEPTH_BITS_CHOICES = [(16, "16-bit gray (near white)"), (8, "8-bit gray (near white)")]
 MAP_LABELS = {"color": "Colour (lit)", "albedo": "Albedo (unlit)", "normal": "Normal map", "depth": "Depth map"}
 MAP_TIPS = {
     "color": "The model shaded by its materials: for sprites shown as they are (pre-lit)",
@@ -95,6 +96,7 @@ class BakeDialog(QDialog):
         self.color_space = self._combo(COLOR_SPACE_CHOICES, "How the colour and albedo sheets store colours")
         self.pivot = self._combo(PIVOT_CHOICES, "The manifest's pivot, in whole pixels")
         self.space = self._combo(SPACE_CHOICES, "View space: lights move with the screen; model space: normals turn with the model")
+        self.depth_bits = self._combo(DEPTH_BITS_CHOICES, "Precision of the depth map: 16-bit, or 8-bit for engines that read only 8")
         self.padding = self._spin(0, 64, 2, "Gutter between cells, so atlas filtering does not bleed")
         self.extrude = QCheckBox("Extrude edge pixels into the gutter")
         self.extrude.setChecked(True)
@@ -114,6 +116,7 @@ class BakeDialog(QDialog):
         form.addRow("Colour space", self.color_space)
         form.addRow("Pivot", self.pivot)
         form.addRow("Normals in", self.space)
+        form.addRow("Depth map", self.depth_bits)
         form.addRow("Padding", self.padding)
         form.addRow("", self.extrude)
         form.addRow("", self.power_of_two)
@@ -140,7 +143,7 @@ class BakeDialog(QDialog):
         return spin
 
     @staticmethod
-    def _combo(choices: Sequence[tuple[str | None, str]], tip: str) -> QComboBox:
+    def _combo(choices: Sequence[tuple[object, str]], tip: str) -> QComboBox:
         combo = QComboBox()
         for value, label in choices:
             combo.addItem(label, value)
@@ -176,6 +179,7 @@ class BakeDialog(QDialog):
             power_of_two=self.power_of_two.isChecked(), normal_space=self.space.currentData(),
             normal_green=self.green.currentData(), maps=maps, engine=self.engine.currentData(),
             color_space=self.color_space.currentData(), pivot=self.pivot.currentData(),
+            depth_bits=self.depth_bits.currentData(),
         )
         options.check()
         return options
