@@ -10,9 +10,11 @@ import pytest
 from PIL import Image
 from PyQt6.QtCore import QMimeData, QPoint, QPointF, Qt, QUrl
 from PyQt6.QtGui import QDragEnterEvent, QDropEvent
-from PyQt6.QtWidgets import QApplication, QFileDialog, QMessageBox
+from PyQt6.QtWidgets import QApplication, QFileDialog, QInputDialog, QMessageBox
 
 from s25d.io.archive import load_document
+from s25d.io.svg_import import ORIGINS, import_svg_layers
+from s25d.ui.files import LAYER_ORIGINS
 from ui_gestures import LEFT, NO_MODS, draw_square
 
 pytestmark = pytest.mark.ui
@@ -176,12 +178,40 @@ def test_file_import_svg_layers_makes_a_new_unsaved_model(qtbot, window, monkeyp
     menu = next(action.menu() for action in window.menuBar().actions() if action.text() == "&File")
     item = next(action for action in menu.actions() if action.text() == "Import SVG &layers as a new model…")
     monkeypatch.setattr(QFileDialog, "getOpenFileName", staticmethod(lambda *args, **kwargs: (str(layers), "")))
+    offered: list[list[str]] = []
+
+    def first_origin(parent, title, label, items, current, editable):
+        offered.append(list(items))
+        return items[current], True
+
+    monkeypatch.setattr(QInputDialog, "getItem", staticmethod(first_origin))
     item.trigger()
     doc = window.editor.doc
+    assert len(offered) == 1 and len(offered[0]) == len(ORIGINS)  # asked once
+    assert [origin for origin, _ in LAYER_ORIGINS] == sorted(ORIGINS, key=lambda o: o != "drawing-centre")
     assert [(kv.name, kv.pitch, kv.yaw) for kv in doc.key_views] == [("front", 0, 0), ("side", 0, 90), ("top", 90, 0)]
     assert set(doc.part("head").views) == {"front", "side", "top"}
     assert window.editor.modified and window.editor.path is None
     assert window.status_label.text().startswith("Imported cat-layers.svg: 3 key views, 9 parts; unmatched in front")
+
+
+def test_file_import_svg_layers_takes_the_chosen_origin_or_imports_nothing(qtbot, window, monkeypatch):
+    layers = Path(__file__).resolve().parents[1] / "fixtures" / "inkscape" / "cat-layers.svg"
+    monkeypatch.setattr(QFileDialog, "getOpenFileName", staticmethod(lambda *args, **kwargs: (str(layers), "")))
+    before = window.editor.doc
+    monkeypatch.setattr(QInputDialog, "getItem", staticmethod(lambda parent, title, label, items, current, editable:
+                                                               (items[current], False)))
+    assert not window.files.import_layers_dialog() and window.editor.doc is before  # cancelled: nothing imported
+    label = next(text for origin, text in LAYER_ORIGINS if origin == "viewbox-centre")
+    monkeypatch.setattr(QInputDialog, "getItem", staticmethod(lambda *args: (label, True)))
+    assert window.files.import_layers_dialog()
+
+    def drawn(doc):  # every part's outlines in every view, relative to the origin chosen
+        return {(part.id, view_id): np.round(np.concatenate([np.asarray(path.points) for path in view.paths]), 6).tobytes()
+                for part in doc.parts for view_id, view in part.views.items()}
+
+    assert drawn(window.editor.doc) == drawn(import_svg_layers(layers, "viewbox-centre"))
+    assert drawn(window.editor.doc) != drawn(import_svg_layers(layers, "drawing-centre"))
 
 
 def test_file_import_svg_layers_reports_a_bad_file_and_keeps_the_model(qtbot, window, monkeypatch, tmp_path):

@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 from PyQt6.QtCore import QObject, QSettings, QTimer
-from PyQt6.QtWidgets import QFileDialog, QMessageBox, QWidget
+from PyQt6.QtWidgets import QFileDialog, QInputDialog, QMessageBox, QWidget
 
 from s25d.effects.library import data_dir
 from s25d.effects.params import material_messages
@@ -26,6 +26,11 @@ from s25d.ui.editor_state import Editor, new_document
 from s25d.ui.long_work import Cancelled, run_in_background, run_with_progress
 from s25d.ui.offscreen import OffscreenRenderer
 from s25d.ui.signals import signal
+
+# import-svg --origin's choices (s25d.io.svg_import.ORIGINS), the default of --layers first.
+LAYER_ORIGINS = [("drawing-centre", "Centre of each layer's shapes (the views side by side on one page)"),
+                 ("viewbox-centre", "Centre of the viewBox (every view drawn round the page's middle)"),
+                 ("page-centre", "Centre of the page")]
 
 AUTOSAVE_INTERVAL_MS = 60_000
 LARGE_MODEL_PARTS = 150
@@ -149,19 +154,26 @@ class FileController(QObject):
     def import_layers_dialog(self) -> bool:
         folder = str(self.editor.path.parent) if self.editor.path else ""
         path, _ = QFileDialog.getOpenFileName(self.window, "Import SVG layers as a new model", folder, SVG_FILTER)
-        return bool(path) and self.import_layers(Path(path))
+        if not path:
+            return False
+        labels = [label for _, label in LAYER_ORIGINS]
+        label, chosen = QInputDialog.getItem(self.window, "Import SVG layers", "Each layer's model origin (the point "
+                                             "the model turns about):", labels, 0, False)
+        if not chosen:
+            return False
+        return self.import_layers(Path(path), origin={text: origin for origin, text in LAYER_ORIGINS}[label])
 
-    def import_layers(self, path: Path, ask: bool = True) -> bool:
+    def import_layers(self, path: Path, ask: bool = True, origin: str = "drawing-centre") -> bool:
         """A new, unsaved model from one SVG whose top-level layers are the key views (as
-        ``s25d import-svg --layers``); a file that cannot be imported is one line, and the
-        current model stays."""
+        ``s25d import-svg --layers --origin ORIGIN``); a file that cannot be imported is one
+        line, and the current model stays."""
         from s25d.io.svg_import import import_svg_layers
         from s25d.io.svg_report import anchor_warnings, matching_lines
 
         if ask and not self.maybe_save():
             return False
         try:
-            doc = import_svg_layers(path)
+            doc = import_svg_layers(path, origin)
         except S25DError as error:
             QMessageBox.warning(self.window, "s25d", str(error).splitlines()[0])
             return False
