@@ -24,6 +24,7 @@ def effect() -> EffectSpec:
         sphere_glsl=read_package_text(PACKAGE, "animated.glsl"),
         surface_glsl=read_package_text(PACKAGE, "animated_surface.glsl"),
         albedo=read_package_text(PACKAGE, "animated_albedo.glsl"),
+        alpha="1",
         glsl_labels={"sphere": "animated.glsl", "surface": "animated_surface.glsl", "albedo": "animated_albedo.glsl"},
         presets=[
             Preset("s25d.animated.lava", "Lava", {}),

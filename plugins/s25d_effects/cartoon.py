@@ -25,6 +25,7 @@ def effect() -> EffectSpec:
         sphere_glsl=read_package_text(PACKAGE, "cartoon.glsl"),
         surface_glsl=read_package_text(PACKAGE, "cartoon_surface.glsl"),
         albedo=read_package_text(PACKAGE, "cartoon_albedo.glsl"),
+        alpha="color",
         glsl_labels={"sphere": "cartoon.glsl", "surface": "cartoon_surface.glsl", "albedo": "cartoon_albedo.glsl"},
         presets=[
             Preset("s25d.cartoon.orange", "Orange cel", {}),

@@ -23,6 +23,7 @@ def effect() -> EffectSpec:
             Param("highlight", "float", 0.0, "Highlights", "Sharp highlights of the scene's lights on top (wet or glossy skins); 0: none.", 0.0, 1.0, 0.01),
         ],
         albedo="color",
+        alpha="color",
         sphere_glsl=read_package_text(PACKAGE, "envmap.glsl"),
         glsl_labels={"sphere": "envmap.glsl"},
         textures={"image": read_package_file(PACKAGE, "textures/environment.png")},

@@ -24,6 +24,7 @@ def effect() -> EffectSpec:
         surface_glsl=read_package_text(PACKAGE, "fur_surface.glsl"),
         geometry_glsl=read_package_text(PACKAGE, "fur_geometry.glsl"),
         albedo=read_package_text(PACKAGE, "fur_albedo.glsl"),
+        alpha="1",
         glsl_labels={"sphere": "fur.glsl", "surface": "fur_surface.glsl", "geometry": "fur_geometry.glsl", "albedo": "fur_albedo.glsl"},
         geometry_reach="length",  # a strand ends at most its length from its root, inside the part
         presets=[

@@ -23,6 +23,7 @@ def effect() -> EffectSpec:
             Param("edges", "bool", False, "Dark edges", "Darken toward the silhouette, as in technical illustration."),
         ],
         albedo="color",
+        alpha="color",
         sphere_glsl=read_package_text(PACKAGE, "gooch.glsl"),
         glsl_labels={"sphere": "gooch.glsl"},
         presets=[

@@ -29,6 +29,7 @@ def effect() -> EffectSpec:
             Param("cross_hatch", "bool", True, "Cross-hatching", "Add crossing layers in the darkest tones."),
         ],
         albedo="paper",
+        alpha="1",
         sphere_glsl=read_package_text(PACKAGE, "hatching_tone.glsl"),
         surface_glsl=read_package_text(PACKAGE, "hatch_object_surface.glsl"),
         glsl_labels={"sphere": "hatching_tone.glsl", "surface": "hatch_object_surface.glsl"},

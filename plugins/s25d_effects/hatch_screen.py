@@ -19,6 +19,7 @@ def effect() -> EffectSpec:
             Param("tile_px", "float", 96.0, "Tile size", "Size of one tile on screen, pixels.", 8.0, 1024.0, 1.0),
         ],
         albedo="paper",
+        alpha="1",
         sphere_glsl=read_package_text(PACKAGE, "hatching_tone.glsl"),
         surface_glsl=read_package_text(PACKAGE, "hatch_screen_surface.glsl"),
         glsl_labels={"sphere": "hatching_tone.glsl", "surface": "hatch_screen_surface.glsl"},

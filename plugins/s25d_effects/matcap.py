@@ -18,6 +18,7 @@ def effect() -> EffectSpec:
         ],
         sphere_glsl=read_package_text(PACKAGE, "matcap.glsl"),
         albedo=read_package_text(PACKAGE, "matcap_albedo.glsl"),
+        alpha="tint",
         glsl_labels={"sphere": "matcap.glsl", "albedo": "matcap_albedo.glsl"},
         textures={"image": read_package_file(PACKAGE, "textures/matcap_clay.png")},
         presets=[

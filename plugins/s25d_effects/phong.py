@@ -20,6 +20,7 @@ def effect() -> EffectSpec:
             *rim_params(),
         ],
         albedo="color",
+        alpha="color",
         sphere_glsl=read_package_text(PACKAGE, "phong.glsl"),
         glsl_labels={"sphere": "phong.glsl"},
         presets=[

@@ -17,6 +17,7 @@ def effect() -> EffectSpec:
                   "The flat colour. A material that does not set it draws each part in its own fill colour."),
         ],
         albedo="color",
+        alpha="color",
         sphere_glsl=read_package_text(PACKAGE, "solid.glsl"),
         glsl_labels={"sphere": "solid.glsl"},
         presets=[

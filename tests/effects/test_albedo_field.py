@@ -1,4 +1,5 @@
-"""EffectSpec.albedo: a colour parameter's name or GLSL defining effect_albedo, checked at load."""
+"""EffectSpec.albedo (a colour parameter's name or GLSL defining effect_albedo) and EffectSpec.alpha
+("1", a colour parameter's name, or empty), checked at load."""
 from __future__ import annotations
 
 import pytest
@@ -37,3 +38,18 @@ def test_a_parameter_albedo_is_glsl_returning_its_uniform():
     assert spec_with("").albedo_glsl == ""
     glsl = "vec4 effect_albedo(S25DSurface s) { return vec4(1.0); }"
     assert spec_with(glsl).albedo_glsl == glsl
+
+
+@pytest.mark.parametrize("alpha", ["", "1", "tint"])
+def test_valid_alphas(alpha):
+    spec = spec_with("")
+    spec.alpha = alpha
+    assert schema_problems(spec) == []
+
+
+@pytest.mark.parametrize("alpha", ["gain", "shade", "0.5", 1])
+def test_bad_alphas_name_the_field(alpha):
+    spec = spec_with("")
+    spec.alpha = alpha  # type: ignore[assignment]
+    problems = schema_problems(spec)
+    assert problems == [f"alpha {alpha!r} must be \"1\" (always opaque), a colour parameter's name, or empty (unknown)"]

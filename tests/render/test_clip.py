@@ -266,3 +266,66 @@ def test_a_run_that_takes_the_region_of_the_run_before_draws_the_same_picture(gl
             patched.setattr(clip_plan, "_takes_region", lambda *args: False)
             built = render(doc, yaw, renderer)
         assert np.array_equal(kept, built), (yaw, int((kept != built).any(axis=-1).sum()))
+
+
+def drawn_parts(doc, yaw: float, renderer: Renderer) -> list[str]:
+    """The part ids the colour frame at ``yaw`` draws, back to front."""
+    from s25d.render.cpu.plan import shape_plans
+
+    view = interpolate_view(doc, 0.0, yaw)
+    plans = shape_plans(renderer.scene(doc, view), "color", renderer.effect_compiles)[0]
+    return [part.shape.part_id for part in build_frame(view, CAM, plans).parts]
+
+
+@pytest.mark.parametrize("material", [None, "s25d.phong", "s25d.fur"])
+def test_a_part_behind_its_opaque_clip_part_is_left_out_and_nothing_changes(gl, renderer, monkeypatch, material):
+    """The eye on the far side of the turned head, clipped inside it: the head covers all of it,
+    so the frame leaves it out (clip_plan.hidden_behind_clip_parts). The picture is the one that
+    drawing it gives, but on the head's anti-aliased outline, where the drawn eye's clip edge
+    showed through faintly."""
+    from s25d.render.cpu import frame as frame_module
+
+    doc = face(clips={"eye": Clip("head")}, material=material)
+    for yaw in (120, 150, 180, -150):
+        assert drawn_parts(doc, yaw, renderer) == ["head"], yaw
+        shown = render(doc, yaw, renderer)
+        with monkeypatch.context() as patched:
+            patched.setattr(frame_module, "hidden_behind_clip_parts", lambda *args: set())
+            drawn = render(doc, yaw, renderer)
+        outline = ndimage.binary_dilation((shown[..., 3] > 0) & (shown[..., 3] < 255), iterations=1)
+        changed = np.abs(shown.astype(int) - drawn.astype(int)).max(axis=-1) > 1
+        assert not changed[~outline].any(), (yaw, int(changed[~outline].sum()))
+    assert drawn_parts(doc, 30, renderer) == ["head", "eye"]  # in front of the head: drawn
+
+
+@pytest.mark.parametrize("material", [None, "s25d.phong"])
+def test_a_translucent_clip_part_hides_nothing(gl, renderer, material):
+    """Seen through a head of alpha 0.5, the eye behind it is drawn, and shows."""
+    doc = face(clips={"eye": Clip("head")}, material=material)
+    if material is None:
+        for view in doc.part("head").views.values():
+            view.fill = (*view.fill[:3], 0.5)
+    else:
+        doc.materials[material].params["color"] = (0.9, 0.8, 0.6, 0.5)
+    assert drawn_parts(doc, 150, renderer) == ["eye", "head"]
+    without_eye = face(("head",), material=material)
+    without_eye.materials = doc.materials
+    without_eye.part("head").views = doc.part("head").views
+    assert (render(doc, 150, renderer) != render(without_eye, 150, renderer)).any()
+
+
+@pytest.mark.parametrize("effect_id", ["s25d.phong", "s25d.cartoon", "s25d.gooch", "s25d.envmap", "s25d.matcap",
+                                       "s25d.fur", "s25d.animated", "s25d.hatch_object", "s25d.hatch_screen"])
+def test_builtin_effects_draw_the_alpha_they_declare(gl, renderer, effects, effect_id):
+    """What the renderer relies on to leave hidden parts out (``EffectSpec.alpha``): each
+    built-in effect draws a part opaque inside its outline, and one whose alpha is a colour
+    parameter's draws that parameter's alpha."""
+    spec = effects.get(effect_id)
+    assert spec is not None and spec.alpha, effect_id
+    doc = face(("head",), material=effect_id)
+    inside = ndimage.binary_erosion(render(face(("head",)), 30, renderer)[..., 3] > 0, iterations=3)  # fur reaches out
+    assert inside.sum() > 5000 and (render(doc, 30, renderer)[..., 3][inside] == 255).all(), effect_id
+    if spec.alpha != "1":
+        doc.materials[effect_id].params[spec.alpha] = (*spec.param(spec.alpha).default[:3], 0.5)
+        alpha = render(doc, 30, renderer)[..., 3][inside].astype(int)
+        assert np.abs(alpha - 128).max() <= 2, (effect_id, alpha.min(), alpha.max())

@@ -118,3 +118,26 @@ def test_the_clip_part_builds_the_region_of_the_next_run_inside_it_only():
     apart = frame_of(head, shape("cheek", circle(150, 20, 10), clip=Clip("head")), nose, other, eye)
     runs = {part.shape.part_id: part.clip for part in apart.parts if part.clip is not None}
     assert runs["cheek"].clears and not runs["cheek"].holds and runs["eye"].builds
+
+
+def test_a_part_clipped_inside_an_opaque_part_drawn_in_front_of_it_is_not_drawn():
+    """The far cheek as the head turns away: drawn before the head and only inside it, it cannot
+    be seen where the head is opaque, so it is left out of the frame; whenever the head may let
+    it through, or it is drawn in front of the head or outside it, it is drawn."""
+    opaque, unknown = ShapePlan(False, (1.0, 1.0, 1.0, 1.0), opaque=True), ShapePlan(True, (1.0, 1.0, 1.0, 1.0))
+    inside = Clip("head")
+
+    def drawn(cheek_clip=inside, head_plan=opaque, head_opacity=1.0, cheek_first=True):
+        cheek = shape("cheek", circle(80, 0, 30), clip=cheek_clip)
+        head = shape("head", circle(0, 0, 100), opacity=head_opacity)
+        shapes = (cheek, head) if cheek_first else (head, cheek)
+        plans = [opaque, head_plan] if cheek_first else [head_plan, opaque]
+        return [part.shape.part_id for part in build_frame(view(*shapes), CAM, plans).parts]
+
+    assert drawn() == ["head"]
+    assert drawn(head_plan=unknown) == ["cheek", "head"]  # an effect that does not say its alpha
+    assert drawn(head_plan=ShapePlan(False, (1.0, 1.0, 1.0, 0.5), opaque=False)) == ["cheek", "head"]
+    assert drawn(head_opacity=0.6) == ["cheek", "head"]  # the head fading between key views
+    assert drawn(cheek_clip=Clip("head", "outside")) == ["cheek", "head"]
+    assert drawn(cheek_first=False) == ["head", "cheek"]
+    assert drawn(cheek_clip=None) == ["cheek", "head"]

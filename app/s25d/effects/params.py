@@ -201,6 +201,16 @@ def albedo_problems(spec: EffectSpec) -> list[str]:
     return []
 
 
+def alpha_problems(spec: EffectSpec) -> list[str]:
+    """What is wrong with ``spec.alpha``: empty, "1", or a colour parameter's name."""
+    if spec.alpha in ("", "1"):
+        return []
+    param = next((p for p in spec.parameters if isinstance(p, Param) and p.name == spec.alpha), None)
+    if not isinstance(spec.alpha, str) or param is None or param.type != "color":
+        return [f"alpha {spec.alpha!r} must be \"1\" (always opaque), a colour parameter's name, or empty (unknown)"]
+    return []
+
+
 def _fallback_problems(preset: Preset) -> list[str]:
     where = f"presets.{preset.id}.fallback"
     try:
@@ -236,6 +246,7 @@ def schema_problems(spec: EffectSpec) -> list[str]:
         elif reach is None or reach.type != "float":
             problems.append(f"geometry_reach {spec.geometry_reach!r} must name a float parameter (model units)")
     problems.extend(albedo_problems(spec))
+    problems.extend(alpha_problems(spec))
     if len(spec.parameters) > MAX_PARAMETERS:
         problems.append(f"parameters: {len(spec.parameters)} declared, at most {MAX_PARAMETERS}")
     seen: set[str] = set()

@@ -64,7 +64,8 @@ class EffectSpec:
     ``animated`` effects are redrawn continuously (they read ``s25d_time``).
     ``glsl_labels`` names the file each snippet came from ("sphere", "surface",
     "geometry" -> "phong.glsl"), so that compile errors read ``s25d.phong: phong.glsl:14: ...``.
-    ``albedo`` is the unlit base colour the albedo sheet of a bake holds.
+    ``albedo`` is the unlit base colour the albedo sheet of a bake holds; ``alpha`` says what
+    the output alpha is, when the effect knows.
     ``package`` (the distribution), ``package_version`` (its version) and ``source_label``
     (the entry point) are filled by the plugin host when it loads the effect.
     """
@@ -96,6 +97,11 @@ class EffectSpec:
     which a game engine lights itself: the name of a colour parameter (``"color"``), or GLSL
     defining ``vec4 effect_albedo(S25DSurface s)`` (it may call the surface snippet's
     functions). Empty: the material's fallback colour (docs/PLUGINS.md, "Albedo")."""
+    alpha: str = ""
+    """What the effect's output alpha is all over a part: ``"1"`` when it is always opaque, or
+    the name of a colour parameter whose alpha it is. Empty: unknown, so the renderer treats the
+    effect's parts as possibly translucent. With it, a part clipped inside a part drawn in front
+    of it that is opaque is not drawn at all (it cannot be seen; docs/PLUGINS.md, "Alpha")."""
 
     def param(self, name: str) -> Param:
         for param in self.parameters:

@@ -3,7 +3,8 @@ part draw, as ranges into the frame's arrays (the GL side is render/gl/fill_pass
 
 A clipped part P may be seen only where ``A(P)`` holds: inside (or outside) the region where its
 clip part C1 is seen, which is C1's fill restricted by C1's own clip, and so on down a chain
-C1 -> C2 -> ... -> Cn that ends at an unclipped part. The stencil computes ``A(P)`` from the
+C1 -> C2 -> ... -> Cn that ends at an unclipped part. A part clipped inside a part drawn in
+front of it that is opaque cannot be seen and is not drawn (``hidden_behind_clip_parts``). The stencil computes ``A(P)`` from the
 chain's end: each step stencils one chain part's fans and folds them, by that step's mode, into
 one bit; the last step (C1) writes the bit the part's passes test. The fans are the very
 stencil rings each part is drawn with at this orientation (inset half a pixel, as its cover
@@ -73,6 +74,27 @@ def chain_of(view: ViewAt, index: int, shape_index: dict[str, int]) -> list[tupl
         seen.add(clip.part)
         clip = view.shapes[target].clip if target is not None else None
     return chain
+
+
+def hidden_behind_clip_parts(view: ViewAt, plans: list, drawn: list[bool]) -> set[int]:
+    """The shapes that cannot be seen because they are clipped inside a part drawn in front of
+    them (later in ``view.shapes``) whose fill is opaque: such a part covers all of the region
+    it clips to (the far eye and cheek as the head turns away). They are not drawn at all.
+    ``plans``: each shape's ``ShapePlan`` (``opaque``); ``drawn``: whether it has a fill here.
+    A clip part that fades (opacity below 1) or whose effect does not say its alpha
+    (``EffectSpec.alpha``) hides nothing."""
+    shape_index = {shape.part_id: index for index, shape in enumerate(view.shapes)}
+    hidden: set[int] = set()
+    for index, shape in enumerate(view.shapes):
+        clip = shape.clip
+        if clip is None or clip.mode != "inside":
+            continue
+        target = shape_index.get(clip.part)
+        if target is None or target <= index or not drawn[target]:
+            continue
+        if plans[target].opaque and view.shapes[target].opacity >= 1.0:
+            hidden.add(index)
+    return hidden
 
 
 def union_rect(rects: list[tuple[float, float, float, float]]) -> tuple[float, float, float, float]:

@@ -14,7 +14,7 @@ import numpy as np
 from s25d.model.document import Stroke
 from s25d.model.view import ShapeAt, ViewAt
 from s25d.render.cpu.camera import Camera
-from s25d.render.cpu.clip_plan import ClipDraw, add_clips
+from s25d.render.cpu.clip_plan import ClipDraw, add_clips, hidden_behind_clip_parts
 from s25d.render.cpu.contour import CONSTRAINT_STEP_PX, SEGMENT_PX, closed_pixel_rings, contour_samples_many, inward_right_sides
 from s25d.render.cpu.fringe import FLOATS as FRINGE_FLOATS
 from s25d.render.cpu.fringe import fill_fringes, fringe_strip_lengths, miter_normals, stroke_fringe
@@ -138,10 +138,12 @@ class FrameBuilder:
 
 @dataclass
 class ShapePlan:
-    """What the renderer decided for a shape before the CPU stage: shaded or not, solid colour."""
+    """What the renderer decided for a shape before the CPU stage: shaded or not, solid colour,
+    and whether its fill is opaque wherever it is drawn (before the shape's own opacity)."""
 
     shaded: bool
     color: tuple[float, float, float, float]
+    opaque: bool = False
 
 
 def half_extents(shapes: list[ShapeAt]) -> np.ndarray:
@@ -356,7 +358,11 @@ def build_frame(
     rects: list[tuple[float, float, float, float]] = []
     outlines = fill_outlines(view, camera, FILL_STEP_PX * supersampling, COVER_MARGIN_PX * supersampling, STENCIL_INSET_PX)
     fans_first, _ = builder.add_triangles(outlines.fans)
+    clipped = any(shape.clip is not None for shape in view.shapes)
+    hidden = hidden_behind_clip_parts(view, plans, [bool(rings) for rings in outlines.rings]) if clipped else set()
     for index, (shape, plan) in enumerate(zip(view.shapes, plans)):
+        if index in hidden:
+            continue
         rings = outlines.rings[index]
         if shape.kind == "stroke" or shape.stroke is not None or not all(shape.closed):
             stroke_tris, stroke_fringe_vertices = stroke_geometry(shape, camera, supersampling)
@@ -393,7 +399,7 @@ def build_frame(
             fringes[index] = part
         parts.append(part)
     add_fill_fringes(builder, outlines, fringes)
-    if any(shape.clip is not None for shape in view.shapes):
+    if clipped:
         add_clips(builder, view, outlines, parts, fans_first, STENCIL_INSET_PX)
     shaded_of_shape = np.full(len(view.shapes), -1, dtype=np.int64)
     shaded_indices = [0] * len(shaded_shapes)  # the view index of each shaded shape

@@ -103,9 +103,21 @@ def shape_plans(scene: Scene, mode: Mode, compiles: Compiles) -> tuple[list[Shap
                 built[id(effect)] = compiles(effect, mode)
             if not built[id(effect)]:
                 shading = _fallback(shading)
-        plans.append(ShapePlan(mode == "normals" or shading.shaded, shading.color))
+        plans.append(ShapePlan(mode == "normals" or shading.shaded, shading.color, mode == "color" and _opaque(shading)))
         shadings.append(shading)
     return plans, shadings
+
+
+def _opaque(shading: Shading) -> bool:
+    """Whether a shape's fill is drawn opaque in colour: its solid colour's alpha, or what its
+    effect says its alpha is (``EffectSpec.alpha``; unknown is not opaque)."""
+    if not shading.shaded:
+        return shading.color[3] >= 1.0
+    alpha = shading.effect.alpha  # type: ignore[union-attr]
+    if alpha == "1":
+        return True
+    value = shading.values.get(alpha) if alpha else None
+    return isinstance(value, (tuple, list)) and len(value) == 4 and float(value[3]) >= 1.0
 
 
 def clear_color(scene: Scene, mode: Mode) -> tuple[float, float, float, float]:

@@ -21,6 +21,7 @@ def s25d_register_effects() -> list[EffectSpec]:
             sphere_glsl=read_package_text(__name__, "posterize.glsl"),
             glsl_labels={"sphere": "posterize.glsl"},
             albedo="color",
+            alpha="color",
             presets=[Preset("s25d-posterize.pop", "Pop art", {"color": (0.95, 0.3, 0.5, 1.0), "levels": 3},
                            fallback=(0.95, 0.3, 0.5, 1.0))],
         )
