@@ -12,7 +12,7 @@ import pytest
 
 from s25d.effects.spec import EffectSpec, Param
 from s25d.model.anchors import view_rotation
-from s25d.model.document import Document, Light, Material
+from s25d.model.document import Clip, Document, Light, Material
 from s25d.render.cpu.camera import Camera
 from s25d.render.renderer import Renderer, render_image
 
@@ -294,3 +294,27 @@ def test_hatching_densifies_in_a_cast_shadow(gl, builtin_renderer, effect_id):
     off, on, core = builtin_pair(builtin_renderer, effect_id)
     ink_off, ink_on = (float((image[core] < 0.5).mean()) for image in (off, on))
     assert ink_on > 2.0 * ink_off and ink_on > ink_off + 0.04, f"more ink in the shadow: {ink_off:.3f} -> {ink_on:.3f}"
+
+
+def test_a_clipped_part_takes_the_shadow_that_falls_under_it(gl, renderer):
+    """A patch clipped inside the back sphere, covering most of it: it adds no relief, and it
+    is shadowed where the front sphere's shadow falls on the back sphere under it."""
+    build = load_builder()
+    doc = two_spheres(True)
+    patched = build.build("Patched", [build.Solid("patch", "patch", build.Ellipsoid((0.0, 0.0, 0.2), (2.9, 2.9, 2.9)),
+                                                  (1.0, 1.0, 1.0, 1.0), "m")], [Material("m", LAMBERT.id)], KEY_VIEWS)
+    patch = patched.part("patch")
+    patch.clip = Clip("back")
+    doc.parts.append(patch)
+    _, pitch, yaw = KEY_VIEWS[0]
+    truth = analytic(pitch, yaw, CAMERA)
+    off_doc = two_spheres(False)
+    off_doc.parts.append(patch)
+    off = grey(render_image(off_doc, pitch, yaw, 0, 0, camera=CAMERA, renderer=renderer))
+    on = grey(render_image(doc, pitch, yaw, 0, 0, camera=CAMERA, renderer=renderer))
+    region = truth["seen"] & (truth["lit"] > 0.15) & ~dilate(~truth["seen"], 4)  # the patch, inside the back sphere
+    expected = truth["shadow"] & region
+    rendered = ((off - on) > 0.5 * (off - AMBIENT)) & region
+    iou = (expected & rendered).sum() / max((expected | rendered).sum(), 1)
+    print(f"clipped patch: IoU {iou:.3f} of its shadow and the analytic one")
+    assert expected.sum() > 300 and iou >= 0.7, f"IoU {iou:.3f} of the patch's shadow and the analytic one"
