@@ -2,9 +2,10 @@
 
 Directions (yaws round the circle, pitches), animation frames, cell size, which maps
 (colour, unlit albedo, normal, depth) and the depth map's bits, the game engine whose
-conventions to follow, and those conventions one by one where the engine's are not wanted (normal map green, colour space,
-pivot), normals in view or model space, padding with extrusion, power-of-two sheets. The values are a ``BakeOptions``; the bake itself runs
-in ``ExportActions.bake`` under a progress dialog with Cancel.
+conventions to follow, and those conventions one by one where the engine's are not wanted
+(normal map green, colour space, pivot), normals in view or model space, padding with
+extrusion, power-of-two sheets. The values are a ``BakeOptions``; the bake itself runs in
+``ExportActions.bake`` under a progress dialog with Cancel.
 """
 from __future__ import annotations
 

@@ -3,14 +3,14 @@ part draw, as ranges into the frame's arrays (the GL side is render/gl/fill_pass
 
 A clipped part P may be seen only where ``A(P)`` holds: inside (or outside) the region where its
 clip part C1 is seen, which is C1's fill restricted by C1's own clip, and so on down a chain
-C1 -> C2 -> ... -> Cn that ends at an unclipped part. A part clipped inside a part drawn in
-front of it that is opaque cannot be seen and is not drawn (``hidden_behind_clip_parts``). The stencil computes ``A(P)`` from the
-chain's end: each step stencils one chain part's fans and folds them, by that step's mode, into
-one bit; the last step (C1) writes the bit the part's passes test. The fans are the very
-stencil rings each part is drawn with at this orientation (inset half a pixel, as its cover
-is), moved half a pixel outward instead for an ``outside`` step, so that the clip edge's
-anti-aliasing fringe (C1's contour near P, carrying P's shading) blends across the same band as
-C1's own fringe does. Consecutive clipped parts with the same chain share the stencil work, and
+C1 -> C2 -> ... -> Cn that ends at an unclipped part (a part clipped inside a part drawn in
+front of it that is opaque cannot be seen, and is not drawn: ``hidden_behind_clip_parts``).
+The stencil computes ``A(P)`` from the chain's end: each step stencils one chain part's fans
+and folds them, by that step's mode, into one bit; the last step (C1) writes the bit the
+part's passes test. The fans are the very stencil rings each part is drawn with at this
+orientation (inset half a pixel, as its cover is), moved half a pixel outward instead for an
+``outside`` step, so that the clip edge's anti-aliasing fringe (C1's contour near P, carrying
+P's shading) blends across the same band as C1's own fringe does. Consecutive clipped parts with the same chain share the stencil work, and
 a part that no contour of its chain comes near, and that lies where it may be seen, is drawn as
 if unclipped (``clip_has_no_effect``).
 """
